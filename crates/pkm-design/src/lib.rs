@@ -12,7 +12,7 @@
 //!   parameters the thesis leaves open as explicit parameters ([`Prr3StudyParams`]).
 //! * [`collision`]: leg interference with parry3d (bars, platform links and sliders as
 //!   capsules), optional in the 3-PRR study.
-//! * [`export`]: CSV and JSON of design records; [`svg`]: a small SVG plot writer (line and
+//! * [`export`]: CSV and JSON of design records; [`svg`] (from the `pkm-report` crate): a small SVG plot writer (line and
 //!   scatter plots, scatter matrices with correlation coefficients) for figs. 2.8-2.11.
 //!
 //! A design outside its bounds, violating the assembly condition (2.49) or without an
@@ -44,9 +44,10 @@ pub mod collision;
 pub mod error;
 pub mod export;
 pub mod prr3;
-pub mod svg;
 pub mod synthesis;
 
+/// The SVG plot writer (re-exported from `pkm-report`).
+pub use pkm_report::svg;
 pub use collision::{CollisionSettings, SliderShape};
 pub use error::{DesignError, Result};
 pub use prr3::{

@@ -1,5 +1,8 @@
-//! A small SVG plot writer: axes with ticks and labels, line and marker series, a legend,
-//! and scatter matrices with correlation coefficients (thesis figs. 2.8, 2.9 and 2.11).
+//! SVG plots: axes with ticks and labels, line and marker series, a legend, and scatter
+//! matrices with correlation coefficients (thesis figs. 2.8, 2.9, 2.11, 4.19 and 4.22).
+//!
+//! Every series is written as one `<g class="series">` group, so a test (or a reader) can
+//! parse the file and count the plotted series and points.
 
 use std::fmt::Write;
 
