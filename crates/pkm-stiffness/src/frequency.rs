@@ -1,8 +1,7 @@
 //! Natural frequencies (sec. 2.2.7, eq. 2.9-2.11): the generalized eigenproblem
 //! `(K - omega^2 M) phi = 0`.
 
-use faer::{Mat, Side};
-use nalgebra::{DMatrix, DVector, Dim, Matrix, Storage};
+use nalgebra::{DMatrix, DVector, Dim, Matrix, Storage, SymmetricEigen};
 
 use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::vjm::smallest_relative_eigenvalue;
@@ -32,11 +31,12 @@ impl NaturalModes {
     }
 }
 
-fn to_faer<R: Dim, C: Dim, S: Storage<f64, R, C>>(
+/// Checks that `m` is a finite, symmetric `size x size` matrix and returns its symmetric part.
+fn symmetric<R: Dim, C: Dim, S: Storage<f64, R, C>>(
     what: &'static str,
     m: &Matrix<f64, R, C, S>,
     size: usize,
-) -> Result<Mat<f64>> {
+) -> Result<DMatrix<f64>> {
     if m.nrows() != size || m.ncols() != size {
         return Err(StiffnessError::DimensionMismatch {
             what,
@@ -48,8 +48,7 @@ fn to_faer<R: Dim, C: Dim, S: Storage<f64, R, C>>(
             },
         });
     }
-    let mut values = Vec::with_capacity(size * size);
-    values.extend(m.iter().copied());
+    let values: Vec<f64> = m.iter().copied().collect();
     ensure_finite(what, &values)?;
     let scale = m.amax();
     for i in 0..size {
@@ -63,7 +62,7 @@ fn to_faer<R: Dim, C: Dim, S: Storage<f64, R, C>>(
             }
         }
     }
-    Ok(Mat::from_fn(size, size, |i, j| {
+    Ok(DMatrix::from_fn(size, size, |i, j| {
         0.5 * (m[(i, j)] + m[(j, i)])
     }))
 }
@@ -72,7 +71,8 @@ fn to_faer<R: Dim, C: Dim, S: Storage<f64, R, C>>(
 /// and a symmetric positive definite mass matrix `M` of the same size (any consistent units,
 /// e.g. N/m and kg, or the 6x6 Cartesian `K` and the platform's spatial inertia).
 ///
-/// Method: `M = L L^T` (Cholesky), then the symmetric eigenproblem of `L^-1 K L^-T`, with faer.
+/// Method: `M = L L^T` (Cholesky), then the symmetric eigenproblem of `L^-1 K L^-T`
+/// (nalgebra's symmetric QR algorithm), mode shapes `phi = L^-T y`.
 ///
 /// # Errors
 /// * [`StiffnessError::DimensionMismatch`] for non-square or mismatched matrices;
@@ -101,46 +101,52 @@ where
     S2: Storage<f64, R2, C2>,
 {
     let n = k.nrows();
-    let k_f = to_faer("stiffness matrix", k, n)?;
-    let m_f = to_faer("mass matrix", m, n)?;
-    let llt = m_f
-        .llt(Side::Lower)
-        .map_err(|_| StiffnessError::NotPositiveDefinite {
-            what: "mass matrix",
-            smallest: smallest_relative_eigenvalue(&DMatrix::from_fn(n, n, |i, j| m[(i, j)])),
-        })?;
-    let l = llt.L();
+    let k_s = symmetric("stiffness matrix", k, n)?;
+    let m_s = symmetric("mass matrix", m, n)?;
+    let not_positive_definite = || StiffnessError::NotPositiveDefinite {
+        what: "mass matrix",
+        smallest: smallest_relative_eigenvalue(&m_s),
+    };
+    let l = m_s
+        .clone()
+        .cholesky()
+        .ok_or_else(not_positive_definite)?
+        .unpack();
     // A = L^-1 K L^-T, computed as L^-1 (L^-1 K)^T since K is symmetric
-    let mut a = k_f;
-    l.solve_lower_triangular_in_place(a.as_mut());
-    let mut a = a.transpose().to_owned();
-    l.solve_lower_triangular_in_place(a.as_mut());
-    let a = Mat::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    let eigen =
-        a.self_adjoint_eigen(Side::Lower)
-            .map_err(|_| StiffnessError::NotPositiveDefinite {
-                what: "reduced stiffness L^-1 K L^-T (eigensolver did not converge)",
-                smallest: f64::NAN,
-            })?;
-    let values = eigen.S().column_vector();
-    let largest = (0..n).map(|i| values[i].abs()).fold(0.0, f64::max);
+    let a = l
+        .solve_lower_triangular(&k_s)
+        .and_then(|x| l.solve_lower_triangular(&x.transpose()))
+        .ok_or_else(not_positive_definite)?;
+    let a = DMatrix::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
+    let eigen = SymmetricEigen::try_new(a, f64::EPSILON, 0).ok_or(
+        StiffnessError::NotPositiveDefinite {
+            what: "reduced stiffness L^-1 K L^-T (eigensolver did not converge)",
+            smallest: f64::NAN,
+        },
+    )?;
+    // eigenpairs in increasing order of the eigenvalue
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
+    let largest = eigen.eigenvalues.amax();
     let mut omegas = DVector::zeros(n);
-    for i in 0..n {
-        let lambda = values[i];
+    for (slot, &i) in order.iter().enumerate() {
+        let lambda = eigen.eigenvalues[i];
         if lambda < -TOLERANCE * largest {
             return Err(StiffnessError::NotPositiveDefinite {
                 what: "stiffness matrix (negative eigenvalue of the eigenproblem)",
                 smallest: lambda / largest,
             });
         }
-        omegas[i] = lambda.max(0.0).sqrt();
+        omegas[slot] = lambda.max(0.0).sqrt();
     }
+    let y = DMatrix::from_fn(n, n, |r, c| eigen.eigenvectors[(r, order[c])]);
     // phi = L^-T y
-    let mut shapes = eigen.U().to_owned();
-    l.transpose()
-        .solve_upper_triangular_in_place(shapes.as_mut());
+    let shapes = l
+        .transpose()
+        .solve_upper_triangular(&y)
+        .ok_or_else(not_positive_definite)?;
     Ok(NaturalModes {
         angular_frequencies: omegas,
-        shapes: DMatrix::from_fn(n, n, |i, j| shapes[(i, j)]),
+        shapes,
     })
 }
