@@ -6,8 +6,9 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
+use pkm_dynamics::inverse::virtual_work;
 use pkm_dynamics::{
-    BodyKinematics, InverseDynamics, MotionState, OrthoglideDynamics, WristDynamics,
+    BodyKinematics, CuttingForces, InverseDynamics, MotionState, OrthoglideDynamics, WristDynamics,
 };
 use pkm_kinematics::mechanisms::wrist::DirectionMotion;
 use pkm_kinematics::trajectory::{ToolTrajectory, TrajectoryII};
@@ -38,7 +39,7 @@ fn orthoglide(c: &mut Criterion) {
             )
         })
     });
-    group.bench_function("leg_kinematics (baseline)", |b| {
+    group.bench_function("leg_kinematics_at_joints (baseline)", |b| {
         b.iter(|| model.legs(black_box(&state)))
     });
     group.bench_function("for_each_body_motion (no-op visitor)", |b| {
@@ -54,6 +55,19 @@ fn orthoglide(c: &mut Criterion) {
     group.bench_function("leg_shaking_forces (4.25)", |b| {
         b.iter(|| model.leg_shaking_forces(black_box(&state)))
     });
+    group.bench_function("evaluate_with_leg_forces (fused: all of the above)", |b| {
+        b.iter(|| model.evaluate_with_leg_forces(black_box(&state), &[]))
+    });
+    let cut = model
+        .cutting_wrench(&tip.xdot, &CuttingForces::SEC_4_3_2)
+        .unwrap();
+    group.bench_function("evaluate_with_leg_forces + cutting wrench", |b| {
+        b.iter(|| model.evaluate_with_leg_forces(black_box(&state), &[cut]))
+    });
+    group.bench_function(
+        "generic virtual work (evaluate over for_each_body_motion)",
+        |b| b.iter(|| virtual_work(&model, black_box(&state), &[])),
+    );
     group.finish();
 }
 

@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 use pkm_kinematics::{Matrix, Mechanism, Vector};
 
 use crate::error::{DynamicsError, Result};
-use crate::kinematics::BodyKinematics;
+use crate::kinematics::{BodyKinematics, BodyMotion};
 use crate::load::{ExternalWrench, Gravity};
 use crate::state::MotionState;
 
@@ -32,6 +32,19 @@ pub struct DynamicsSample<const N: usize> {
 }
 
 impl<const N: usize> DynamicsSample<N> {
+    /// All terms zero: the start of a sum over bodies.
+    pub(crate) fn zero() -> Self {
+        Self {
+            actuator_forces: Vector::<N>::zeros(),
+            kinetic_energy: 0.0,
+            potential_energy: 0.0,
+            energy_rate: 0.0,
+            external_power: 0.0,
+            shaking_force: Vector3::zeros(),
+            linear_momentum: Vector3::zeros(),
+        }
+    }
+
     /// Actuator power `tau . qdot` (W) at `state`: by the power balance it equals
     /// `energy_rate - external_power`.
     #[must_use]
@@ -140,29 +153,49 @@ pub trait InverseDynamics<const N: usize>: BodyKinematics<N> {
     }
 }
 
-/// The principle of virtual work over the bodies of `model` (see [`InverseDynamics`]).
-fn virtual_work<const N: usize, D: InverseDynamics<N> + ?Sized>(
+/// Checks that every wrench acts on one of the `count` bodies ([`DynamicsError::NoSuchBody`]
+/// otherwise).
+pub(crate) fn check_wrenches(wrenches: &[ExternalWrench], count: usize) -> Result<()> {
+    match wrenches.iter().find(|w| w.body() >= count) {
+        Some(w) => Err(DynamicsError::NoSuchBody {
+            body: w.body(),
+            count,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Adds the virtual work of `wrench`, applied to the body moving with `motion`, to `sample`:
+/// `tau -= J_p^T f + J_w^T n` at the point of application `p`, and `P_ext += f . v_p + n . omega`.
+pub(crate) fn apply_wrench<const N: usize>(
+    sample: &mut DynamicsSample<N>,
+    motion: &BodyMotion<N>,
+    wrench: &ExternalWrench,
+) {
+    let p = motion.rotation * wrench.point();
+    let w = motion.angular_velocity;
+    let jw = motion.jacobian.fixed_rows::<3>(0);
+    let jp = motion.jacobian.fixed_rows::<3>(3) - p.cross_matrix() * jw;
+    let (f, n) = (wrench.force(), wrench.moment());
+    sample.actuator_forces -= jp.tr_mul(&f) + jw.tr_mul(&n);
+    sample.external_power += f.dot(&(motion.linear_velocity + w.cross(&p))) + n.dot(&w);
+}
+
+/// The principle of virtual work over the bodies of `model` (see [`InverseDynamics`]): the
+/// default of [`InverseDynamics::evaluate`], callable on its own to check a mechanism that
+/// specializes `evaluate` (as [`OrthoglideDynamics`](crate::OrthoglideDynamics) does).
+///
+/// # Errors
+/// As [`InverseDynamics::evaluate`].
+pub fn virtual_work<const N: usize, D: InverseDynamics<N> + ?Sized>(
     model: &D,
     state: &MotionState<N>,
     wrenches: &[ExternalWrench],
 ) -> Result<DynamicsSample<N>> {
     let bodies = model.bodies();
-    if let Some(w) = wrenches.iter().find(|w| w.body() >= bodies.len()) {
-        return Err(DynamicsError::NoSuchBody {
-            body: w.body(),
-            count: bodies.len(),
-        });
-    }
+    check_wrenches(wrenches, bodies.len())?;
     let g = model.gravity().vector();
-    let mut sample = DynamicsSample {
-        actuator_forces: Vector::<N>::zeros(),
-        kinetic_energy: 0.0,
-        potential_energy: 0.0,
-        energy_rate: 0.0,
-        external_power: 0.0,
-        shaking_force: Vector3::zeros(),
-        linear_momentum: Vector3::zeros(),
-    };
+    let mut sample = DynamicsSample::zero();
     model.for_each_body_motion(state, &mut |index, motion| {
         let body = &bodies[index];
         let m = body.mass();
@@ -185,11 +218,7 @@ fn virtual_work<const N: usize, D: InverseDynamics<N> + ?Sized>(
         sample.shaking_force += ac * m;
         sample.linear_momentum += vc * m;
         for wrench in wrenches.iter().filter(|w| w.body() == index) {
-            let p = motion.rotation * wrench.point();
-            let jp = jv - p.cross_matrix() * jw;
-            let (f, n) = (wrench.force(), wrench.moment());
-            sample.actuator_forces -= jp.tr_mul(&f) + jw.tr_mul(&n);
-            sample.external_power += f.dot(&(motion.linear_velocity + w.cross(&p))) + n.dot(&w);
+            apply_wrench(&mut sample, motion, wrench);
         }
     })?;
     Ok(sample)

@@ -54,6 +54,30 @@ impl<const N: usize> BodyMotion<N> {
         }
     }
 
+    /// A body turning about the base origin, which it keeps fixed (a spherical wrist, the
+    /// first link of a serial arm): orientation `rotation`, angular velocity
+    /// `angular_velocity`, acceleration `angular_acceleration` and angular velocity Jacobian
+    /// `angular_jacobian` (`omega = angular_jacobian * qdot`); the body-frame origin is the
+    /// base origin.
+    #[must_use]
+    pub fn rotating(
+        rotation: Rotation3<f64>,
+        angular_velocity: Vector3<f64>,
+        angular_acceleration: Vector3<f64>,
+        angular_jacobian: SMatrix<f64, 3, N>,
+    ) -> Self {
+        let zero = Vector3::zeros();
+        let mut motion = Self::translating(zero, zero, zero, SMatrix::zeros());
+        motion.rotation = rotation;
+        motion.angular_velocity = angular_velocity;
+        motion.angular_acceleration = angular_acceleration;
+        motion
+            .jacobian
+            .fixed_rows_mut::<3>(0)
+            .copy_from(&angular_jacobian);
+        motion
+    }
+
     /// Angular rows of the Jacobian: `omega = J_omega qdot`.
     #[must_use]
     pub fn angular_jacobian(&self) -> SMatrix<f64, 3, N> {

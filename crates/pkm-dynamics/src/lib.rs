@@ -10,7 +10,10 @@
 //! * [`BodyKinematics`]: the capability a mechanism provides, the pose, twist, acceleration and
 //!   velocity Jacobian of each moving body for a [`MotionState`];
 //! * [`InverseDynamics`]: actuator forces, energies, shaking force, joint and operational mass
-//!   matrices, all implemented once by virtual work over any [`BodyKinematics`];
+//!   matrices, all implemented once by virtual work over any [`BodyKinematics`]
+//!   ([`inverse::virtual_work`]); a mechanism may specialize `evaluate` (the Orthoglide's fused
+//!   [`OrthoglideDynamics::evaluate_with_leg_forces`], tested against the generic one);
+//! * [`load::cutting_wrench`]: the cutting forces of sec. 4.3.2 for any tool axis;
 //! * [`mechanisms`]: the bodies of the thesis mechanisms: [`Prr3Dynamics`] (3-PRR, sec. 2.5),
 //!   [`WristDynamics`] (spherical wrist, Tables 3.6-3.7) and [`OrthoglideDynamics`]
 //!   (Orthoglide 3-axis, Tables 3.11 and 4.3, Annex B).
@@ -62,9 +65,9 @@ pub use body::RigidBody;
 pub use error::{DynamicsError, Result};
 pub use inverse::{DynamicsSample, InverseDynamics};
 pub use kinematics::{BodyKinematics, BodyMotion};
-pub use load::{ExternalWrench, Gravity, THESIS_GRAVITY};
+pub use load::{CuttingForces, ExternalWrench, Gravity, THESIS_GRAVITY, cutting_wrench};
 pub use mechanisms::{
-    CuttingForces, OrthoglideDynamics, OrthoglideMasses, Prr3Dynamics, Prr3Masses, WristDynamics,
-    WristDynamicsParams,
+    OrthoglideDynamics, OrthoglideDynamicsParams, OrthoglideMasses, OrthoglideSample, Prr3Dynamics,
+    Prr3Masses, WristDynamics, WristDynamicsParams,
 };
 pub use state::MotionState;

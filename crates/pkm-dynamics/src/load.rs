@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use crate::error::{Result, ensure_finite};
+use crate::error::{DynamicsError, Result, ensure_finite};
 
 /// Standard acceleration of gravity used by the thesis (m/s^2), eq. (A.1).
 pub const THESIS_GRAVITY: f64 = 9.81;
@@ -19,7 +19,7 @@ impl Gravity {
     /// The gravity field of acceleration `g` (m/s^2, base frame).
     ///
     /// # Errors
-    /// [`DynamicsError::NonFinite`](crate::DynamicsError::NonFinite) for a non-finite component.
+    /// [`DynamicsError::NonFinite`] for a non-finite component.
     pub fn new(g: Vector3<f64>) -> Result<Self> {
         ensure_finite("gravity", g.as_slice())?;
         Ok(Self(g))
@@ -67,7 +67,7 @@ impl ExternalWrench {
     /// The body index is checked against the mechanism when the wrench is used.
     ///
     /// # Errors
-    /// [`DynamicsError::NonFinite`](crate::DynamicsError::NonFinite) for a non-finite component.
+    /// [`DynamicsError::NonFinite`] for a non-finite component.
     pub fn new(
         body: usize,
         point: Vector3<f64>,
@@ -116,4 +116,77 @@ impl ExternalWrench {
     pub fn moment(&self) -> Vector3<f64> {
         self.moment
     }
+}
+
+/// The cutting forces of sec. 4.3.2 (groove milling, Majou et al. 2007): components along
+/// the feed direction, the tool axis and the direction perpendicular to both (N).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct CuttingForces {
+    /// `F_f` (N), opposing the feed.
+    pub feed: f64,
+    /// `F_a` (N), along the tool axis, pushing the tool away from the workpiece.
+    pub axial: f64,
+    /// `F_r` (N), along `tool axis x feed` (the side of the groove the tool presses on).
+    pub radial: f64,
+}
+
+impl CuttingForces {
+    /// Sec. 4.3.2: `F_f = 10 N`, `F_a = 25 N`, `F_r = 215 N`.
+    pub const SEC_4_3_2: Self = Self {
+        feed: 10.0,
+        axial: 25.0,
+        radial: 215.0,
+    };
+
+    /// The force on the tool (N, base frame) for the tool axis `tool_axis` (any non-zero
+    /// length; it points from the workpiece to the spindle) and a feed along `feed` (e.g. the
+    /// tool-tip velocity, any non-zero length): `-F_f t + F_a a + F_r (a x t)`, with `a` the
+    /// unit tool axis and `t` the unit feed direction across it (`feed` without its component
+    /// along `a`).
+    ///
+    /// # Errors
+    /// [`DynamicsError::NonFinite`] for a non-finite component, and
+    /// [`DynamicsError::InvalidParameter`] for a tool axis of zero length or a feed direction
+    /// without a component across the tool axis.
+    pub fn force(&self, tool_axis: &Vector3<f64>, feed: &Vector3<f64>) -> Result<Vector3<f64>> {
+        ensure_finite("cutting forces", &[self.feed, self.axial, self.radial])?;
+        ensure_finite("tool axis", tool_axis.as_slice())?;
+        ensure_finite("feed direction", feed.as_slice())?;
+        let length = tool_axis.norm();
+        if length == 0.0 {
+            return Err(DynamicsError::InvalidParameter {
+                name: "tool axis",
+                value: length,
+                reason: "must have a non-zero length",
+            });
+        }
+        let axis = tool_axis / length;
+        let across = feed - axis * axis.dot(feed);
+        let norm = across.norm();
+        if norm <= 1e-12 * feed.norm() || norm == 0.0 {
+            return Err(DynamicsError::InvalidParameter {
+                name: "feed direction",
+                value: norm,
+                reason: "must have a component orthogonal to the tool axis",
+            });
+        }
+        let t = across / norm;
+        Ok(-t * self.feed + axis * self.axial + axis.cross(&t) * self.radial)
+    }
+}
+
+/// The cutting forces `forces` applied at `point` (m, frame of body `body`) for the tool axis
+/// `tool_axis` and the feed direction `feed` (base frame), see [`CuttingForces::force`].
+///
+/// # Errors
+/// Those of [`CuttingForces::force`] and [`ExternalWrench::new`].
+pub fn cutting_wrench(
+    body: usize,
+    point: Vector3<f64>,
+    tool_axis: &Vector3<f64>,
+    feed: &Vector3<f64>,
+    forces: &CuttingForces,
+) -> Result<ExternalWrench> {
+    ExternalWrench::force_at(body, point, forces.force(tool_axis, feed)?)
 }

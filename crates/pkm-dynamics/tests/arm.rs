@@ -124,5 +124,10 @@ fn public_types_are_send_and_sync() {
     check::<pkm_dynamics::DynamicsSample<3>>();
     check::<pkm_dynamics::BodyMotion<3>>();
     check::<pkm_dynamics::Prr3Dynamics>();
+    check::<pkm_dynamics::OrthoglideDynamics>();
+    check::<pkm_dynamics::OrthoglideSample>();
+    check::<pkm_dynamics::OrthoglideDynamicsParams>();
+    check::<pkm_dynamics::CuttingForces>();
+    check::<pkm_dynamics::WristDynamics>();
     check::<DynamicsError>();
 }

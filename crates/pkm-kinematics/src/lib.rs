@@ -69,7 +69,7 @@ pub use mechanism::{
 pub use mechanisms::wrist::{
     BodyRates, DirectionMotion, SphericalWrist, SphericalWristParams, WristBody, WristMotion,
 };
-pub use mechanisms::{Orthoglide, Prr3, Prr3Leg, Prr3Params};
+pub use mechanisms::{Orthoglide, OrthoglideParams, Prr3, Prr3Leg, Prr3Params};
 pub use workspace::{
     OrientationRange, RegularShape, RegularWorkspace, RegularWorkspaceSearch, regular_workspace,
 };

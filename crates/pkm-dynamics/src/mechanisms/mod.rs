@@ -6,7 +6,9 @@ pub mod orthoglide;
 mod prr3;
 pub mod wrist;
 
-pub use orthoglide::{CuttingForces, OrthoglideDynamics, OrthoglideMasses};
+pub use orthoglide::{
+    CuttingForces, OrthoglideDynamics, OrthoglideDynamicsParams, OrthoglideMasses, OrthoglideSample,
+};
 pub use prr3::{Prr3Dynamics, Prr3Masses};
 pub use wrist::{
     MomentBalance, NewtonEulerSolution, WristDynamics, WristDynamicsParams, WristLink,

@@ -344,23 +344,18 @@ impl BodyKinematics<2> for WristDynamics {
         let unit_motions = [unit(0)?, unit(1)?];
         for (index, body) in LINKS.iter().enumerate() {
             let rates = motion.body(*body);
-            let mut jacobian = SMatrix::<f64, 6, 2>::zeros();
+            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
             for (k, unit) in unit_motions.iter().enumerate() {
-                jacobian
-                    .fixed_view_mut::<3, 1>(0, k)
-                    .copy_from(&unit.body(*body).omega);
+                jacobian.set_column(k, &unit.body(*body).omega);
             }
             visit(
                 index,
-                &BodyMotion {
-                    rotation: motion.body_frame(*body),
-                    origin: Vector3::zeros(),
-                    angular_velocity: rates.omega,
-                    linear_velocity: Vector3::zeros(),
-                    angular_acceleration: rates.omega_dot,
-                    linear_acceleration: Vector3::zeros(),
+                &BodyMotion::rotating(
+                    motion.body_frame(*body),
+                    rates.omega,
+                    rates.omega_dot,
                     jacobian,
-                },
+                ),
             );
         }
         for k in 0..2 {
@@ -368,21 +363,16 @@ impl BodyKinematics<2> for WristDynamics {
             let eta = self.params.reduction[k];
             let spin =
                 Rotation3::from_axis_angle(&Unit::new_unchecked(axis), eta * motion.theta[k]);
-            let mut jacobian = SMatrix::<f64, 6, 2>::zeros();
-            jacobian
-                .fixed_view_mut::<3, 1>(0, k)
-                .copy_from(&(axis * eta));
+            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
+            jacobian.set_column(k, &(axis * eta));
             visit(
                 4 + k,
-                &BodyMotion {
-                    rotation: spin * frame_about(&axis),
-                    origin: Vector3::zeros(),
-                    angular_velocity: axis * (eta * motion.theta_dot[k]),
-                    linear_velocity: Vector3::zeros(),
-                    angular_acceleration: axis * (eta * motion.theta_ddot[k]),
-                    linear_acceleration: Vector3::zeros(),
+                &BodyMotion::rotating(
+                    spin * frame_about(&axis),
+                    axis * (eta * motion.theta_dot[k]),
+                    axis * (eta * motion.theta_ddot[k]),
                     jacobian,
-                },
+                ),
             );
         }
         Ok(())

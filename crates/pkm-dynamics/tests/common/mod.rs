@@ -189,19 +189,16 @@ impl BodyKinematics<2> for ArmDynamics {
         let (q, qd, qdd) = (state.q(), state.qdot(), state.qddot());
         let (s1, c1) = q[0].sin_cos();
         let l1 = self.arm.l1;
-        let mut j1 = SMatrix::<f64, 6, 2>::zeros();
+        let mut j1 = SMatrix::<f64, 3, 2>::zeros();
         j1[(2, 0)] = 1.0;
         visit(
             0,
-            &BodyMotion {
-                rotation: about_z(q[0]),
-                origin: Vector3::zeros(),
-                angular_velocity: Vector3::new(0.0, 0.0, qd[0]),
-                linear_velocity: Vector3::zeros(),
-                angular_acceleration: Vector3::new(0.0, 0.0, qdd[0]),
-                linear_acceleration: Vector3::zeros(),
-                jacobian: j1,
-            },
+            &BodyMotion::rotating(
+                about_z(q[0]),
+                Vector3::new(0.0, 0.0, qd[0]),
+                Vector3::new(0.0, 0.0, qdd[0]),
+                j1,
+            ),
         );
         let mut j2 = SMatrix::<f64, 6, 2>::zeros();
         j2[(2, 0)] = 1.0;

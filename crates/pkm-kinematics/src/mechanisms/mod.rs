@@ -6,7 +6,7 @@ pub mod wrist;
 
 pub use orthoglide::{
     CubicWorkspace, ElementJacobians, ElementMotion, LegElement, LegGeometry, LegKinematics,
-    Orthoglide,
+    Orthoglide, OrthoglideParams,
 };
 pub use prr3::{Prr3, Prr3Leg, Prr3Params};
 pub use wrist::{SphericalWrist, SphericalWristParams};

@@ -150,7 +150,34 @@ impl Orthoglide {
         ensure_finite("operational acceleration", pddot.as_slice())?;
         let rho = self.inverse_kinematics(p, mode)?;
         let rhodot = self.joint_rates(p, &rho, pdot)?;
-        let rhoddot = self.joint_accelerations(p, &rho, pdot, pddot)?;
+        let rhoddot = self.accelerations_at_rates(p, &rho, pdot, &rhodot, pddot)?;
+        self.leg_kinematics_at_joints((p, pdot, pddot), (&rho, &rhodot, &rhoddot))
+    }
+
+    /// [`leg_kinematics`](Self::leg_kinematics) when the joint positions, rates and
+    /// accelerations `(rho, rhodot, rhoddot)` (m, m/s, m/s^2) of the operational state
+    /// `(p, pdot, pddot)` are already known (e.g. from a motion state): no inverse
+    /// kinematics, no linear solve. That they satisfy the loop closure (3.19) and its time
+    /// derivatives is the caller's responsibility.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`], and [`KinematicsError::Singular`] (serial, inverse
+    /// condition = `|cos q3|`) where `q2` is undefined, as [`leg_kinematics`](Self::leg_kinematics).
+    pub fn leg_kinematics_at_joints(
+        &self,
+        (p, pdot, pddot): (&Vector3<f64>, &Vector3<f64>, &Vector3<f64>),
+        (rho, rhodot, rhoddot): (&Vector<3>, &Vector<3>, &Vector<3>),
+    ) -> Result<[LegKinematics; 3]> {
+        for (name, v) in [
+            ("pose", p),
+            ("operational velocity", pdot),
+            ("operational acceleration", pddot),
+            ("joint position", rho),
+            ("joint velocity", rhodot),
+            ("joint acceleration", rhoddot),
+        ] {
+            ensure_finite(name, v.as_slice())?;
+        }
         let leg = |i: usize| self.one_leg(i, (p, pdot, pddot), (rho[i], rhodot[i], rhoddot[i]));
         Ok([leg(0)?, leg(1)?, leg(2)?])
     }
@@ -174,7 +201,11 @@ impl Orthoglide {
         let mut out = [[ElementJacobians::default(); 8]; 3];
         for k in 0..3 {
             let pdot: Vector3<f64> = forward.column(k).into_owned();
-            let legs = self.leg_kinematics(p, &pdot, &zero, mode)?;
+            // only the velocities are read: the accelerations may stay zero
+            let legs = self.leg_kinematics_at_joints(
+                (p, &pdot, &zero),
+                (&rho, &Vector::<3>::ith(k, 1.0), &zero),
+            )?;
             for (leg, jacobians) in legs.iter().zip(out.iter_mut()) {
                 for (element, jac) in leg.elements.iter().zip(jacobians.iter_mut()) {
                     jac.linear.set_column(k, &element.velocity);

@@ -144,11 +144,46 @@ impl CubicWorkspace {
 /// # Ok::<(), pkm_kinematics::KinematicsError>(())
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "OrthoglideParams", into = "OrthoglideParams")
+)]
 pub struct Orthoglide {
     link_length: f64,
     leg: LegGeometry,
     limits: JointLimits<3>,
+}
+
+/// The defining parameters of an [`Orthoglide`] (its serialized form): deserializing one
+/// validates them as [`Orthoglide::new`] and [`Orthoglide::with_joint_limits`] do.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct OrthoglideParams {
+    /// Link (parallelogram) length `L = L_b` (m), > 0.
+    pub link_length: f64,
+    /// Leg geometry of Annex B.
+    pub leg: LegGeometry,
+    /// Bounds of the prismatic joints (m), `min <= max`.
+    pub limits: JointLimits<3>,
+}
+
+impl TryFrom<OrthoglideParams> for Orthoglide {
+    type Error = KinematicsError;
+
+    fn try_from(p: OrthoglideParams) -> Result<Self> {
+        Orthoglide::new(p.link_length, p.leg)?.with_joint_limits(p.limits)
+    }
+}
+
+impl From<Orthoglide> for OrthoglideParams {
+    fn from(robot: Orthoglide) -> Self {
+        Self {
+            link_length: robot.link_length,
+            leg: robot.leg,
+            limits: robot.limits,
+        }
+    }
 }
 
 impl Orthoglide {
@@ -404,6 +439,23 @@ impl Mechanism<3> for Orthoglide {
     ) -> Result<Vector<3>> {
         ensure_finite("operational acceleration", xddot.as_slice())?;
         let qdot = self.joint_rates(x, q, xdot)?;
+        self.accelerations_at_rates(x, q, xdot, &qdot, xddot)
+    }
+}
+
+impl Orthoglide {
+    /// [`Mechanism::joint_accelerations`] with the joint rates `qdot` already known.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`] (serial) where `p_i = rho_i`.
+    fn accelerations_at_rates(
+        &self,
+        x: &Vector<3>,
+        q: &Vector<3>,
+        xdot: &Vector<3>,
+        qdot: &Vector<3>,
+        xddot: &Vector<3>,
+    ) -> Result<Vector<3>> {
         let mut qddot = Vector::<3>::zeros();
         for i in 0..3 {
             let e = Self::axis(i);
