@@ -11,23 +11,9 @@ use pkm_moo::{Nsga2, Problem, Termination, hypervolume, minimize};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// `n` points on the positive unit sphere (mutually non-dominated), seeded.
-fn sphere_points(n: usize, m: usize, seed: u64) -> Vec<Vec<f64>> {
-    let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    (0..n)
-        .map(|_| {
-            // |N(0,1)| by Box-Muller, normalized
-            let v: Vec<f64> = (0..m)
-                .map(|_| {
-                    let (u1, u2): (f64, f64) = (rng.random::<f64>().max(1e-300), rng.random());
-                    ((-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()).abs()
-                })
-                .collect();
-            let r = v.iter().map(|a| a * a).sum::<f64>().sqrt();
-            v.iter().map(|a| a / r).collect()
-        })
-        .collect()
-}
+#[path = "common/inputs.rs"]
+mod inputs;
+use inputs::{sphere_points, uniform_points};
 
 fn nsga2(c: &mut Criterion) {
     let pool = rayon::ThreadPoolBuilder::new()
@@ -84,10 +70,7 @@ fn nds(c: &mut Criterion) {
     let mut g = c.benchmark_group("non_dominated_sort_10000_random");
     g.sample_size(20);
     for m in [2, 3, 4] {
-        let mut rng = ChaCha8Rng::seed_from_u64(m as u64);
-        let pts: Vec<Vec<f64>> = (0..10_000)
-            .map(|_| (0..m).map(|_| rng.random::<f64>()).collect())
-            .collect();
+        let pts = uniform_points(10_000, m);
         g.bench_function(format!("{m}obj"), |b| {
             b.iter(|| non_dominated_sort(black_box(&pts)))
         });

@@ -35,18 +35,18 @@ impl Hasher for Prehashed {
     }
 }
 
-/// 64-bit fingerprint of a decision vector (SplitMix64 finalizer over the bit patterns,
-/// `-0.0` taken as `0.0`). Two different vectors share it with probability about 2^-64, in
-/// which case one offspring is dropped as a duplicate: harmless.
+/// 64-bit fingerprint of a decision vector (`-0.0` taken as `0.0`): a multiply-rotate chain
+/// over the bit patterns (as FxHash), then the SplitMix64 finalizer so that every bit of the
+/// result depends on every input bit. Two different vectors share it with negligible
+/// probability, in which case one offspring is dropped as a duplicate: harmless.
 fn fingerprint(x: &[f64]) -> u64 {
     let mut h = 0x9e37_79b9_7f4a_7c15u64;
     for v in x {
-        let mut z = h ^ (v + 0.0).to_bits();
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        h = (z ^ (z >> 31)).wrapping_add(0x9e37_79b9_7f4a_7c15);
+        h = (h.rotate_left(5) ^ (v + 0.0).to_bits()).wrapping_mul(0x517c_c1b7_2722_0a95);
     }
-    h
+    let z = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    let z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
 }
 
 /// Maximum number of mating rounds per generation when duplicates are eliminated (pymoo's
@@ -371,6 +371,8 @@ pub struct Run<'p, P: Problem + ?Sized> {
     algorithm: Algorithm,
     state: State,
     offspring: Vec<Individual>,
+    /// Objectives of the front after the last step (recomputed from `state` if `None`).
+    last_front: Option<Vec<Vec<f64>>>,
 }
 
 impl<'p, P: Problem + ?Sized> Run<'p, P> {
@@ -427,6 +429,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             algorithm,
             state,
             offspring: Vec::new(),
+            last_front: None,
         })
     }
 
@@ -450,6 +453,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             algorithm: checkpoint.algorithm,
             state: checkpoint.state,
             offspring: Vec::new(),
+            last_front: None,
         })
     }
 
@@ -471,13 +475,17 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
         let off = evaluate_batch(self.problem, xs);
         self.state.n_evaluations += off.len();
         self.state.n_failed += off.iter().filter(|i| i.failure.is_some()).count();
-        let before = self.state.front_objectives();
+        let before = self
+            .last_front
+            .take()
+            .unwrap_or_else(|| self.state.front_objectives());
         let mut merged = std::mem::take(&mut self.state.population);
         merged.extend(off.iter().cloned());
         let survivors = survive(&self.algorithm, &mut self.state, merged);
         self.state.set(survivors);
         let after = self.state.front_objectives();
         self.state.movement.push(movement(&before, &after));
+        self.last_front = Some(after);
         self.state.generation += 1;
         self.offspring = off;
         self.state.elapsed_seconds += start.elapsed().as_secs_f64();
@@ -736,16 +744,17 @@ fn movement(before: &[Vec<f64>], after: &[Vec<f64>]) -> f64 {
         shift = shift.max((lb - la).abs().max((hb - ha).abs()) / range[j]);
     }
     if m <= 4 {
-        let norm = |set: &[Vec<f64>]| -> Vec<Vec<f64>> {
+        // normalized points, one flat buffer per front
+        let norm = |set: &[Vec<f64>]| -> Vec<f64> {
             set.iter()
-                .map(|p| (0..m).map(|j| (p[j] - lo[j]) / range[j]).collect())
+                .flat_map(|p| (0..m).map(|j| (p[j] - lo[j]) / range[j]))
                 .collect()
         };
+        let (nb, na) = (norm(before), norm(after));
+        let (rb, ra): (Vec<&[f64]>, Vec<&[f64]>) =
+            (nb.chunks_exact(m).collect(), na.chunks_exact(m).collect());
         let r = vec![1.1; m];
-        let (hb, ha) = (
-            hypervolume(&norm(before), &r),
-            hypervolume(&norm(after), &r),
-        );
+        let (hb, ha) = (hypervolume(&rb, &r), hypervolume(&ra, &r));
         if let (Ok(hb), Ok(ha)) = (hb, ha) {
             shift = shift.max((ha - hb).abs() / 1.1f64.powi(m as i32));
         }

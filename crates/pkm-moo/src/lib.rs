@@ -12,7 +12,7 @@
 //!   `fmincon` in the thesis, eq. 4.21).
 //! * [`Sampling`]: scrambled [`Sobol`] (Joe-Kuo directions), Latin hypercube, uniform,
 //!   user-supplied points; [`das_dennis`] reference directions.
-//! * [`indicators`]: exact [`hypervolume`] (2-D, 3-D sweep, 4-D, slicing above), IGD,
+//! * [`indicators`]: exact [`hypervolume`] (2-D, 3-D sweep, 4-D sweep, WFG above), IGD,
 //!   IGD+, GD, GD+; [`sorting`]: fast non-dominated sorting and crowding distance;
 //!   [`decision`]: pseudo-weights, ASF, compromise programming, knee point, Pearson matrix.
 //! * [`problems`]: ZDT1-4, ZDT6, DTLZ1-4, DTLZ7, BNH, SRN, TNK, OSY, C1-DTLZ1 with their

@@ -44,95 +44,308 @@ fn lexicographic(a: &[f64], b: &[f64]) -> Ordering {
 /// points share a front. With two objectives only the last member of a front can dominate a
 /// later point (members have increasing `f1` and decreasing `f2`), so the sort is
 /// `O(N log N)`; with three, each front keeps the 2-D staircase of its members' `(f2, f3)`
-/// in a balanced tree and a dominance query is one predecessor search, `O(N log^2 N)`.
-/// Values must not be NaN (infinities are fine).
+/// in a balanced tree and a dominance query is one predecessor search, `O(N log^2 N)`; with
+/// four to eight, each front keeps a bucket k-d tree of its members' objectives `2..=M` with
+/// subtree minima (after ENS-NDT, Gustavsson and Syberfeldt 2018), so that a query visits
+/// only the subtrees that can hold a dominating point; more objectives scan the fronts.
+/// All points must have the same number of objectives; values must not be NaN (infinities
+/// are fine).
 pub fn non_dominated_sort<T: AsRef<[f64]>>(points: &[T]) -> Vec<Vec<usize>> {
-    let mut order: Vec<usize> = (0..points.len()).collect();
-    order.sort_by(|&a, &b| lexicographic(points[a].as_ref(), points[b].as_ref()));
-    if points.first().is_some_and(|p| p.as_ref().len() == 3) {
-        return sort3(points, &order);
+    let order = lexicographic_order(points);
+    let pts = |p: usize| points[p].as_ref();
+    match points.first().map(|p| p.as_ref().len()) {
+        Some(2) => ens_bs(&order, Tails(Vec::new()), |p| {
+            let p = pts(p);
+            [p[0], p[1]]
+        }),
+        Some(3) => ens_bs(&order, Stairs3(Vec::new()), |p| {
+            let p = pts(p);
+            [p[0], p[1], p[2]]
+        }),
+        Some(4) => ens_bs(&order, DomTrees::<4>::default(), |p| array(pts(p))),
+        Some(5) => ens_bs(&order, DomTrees::<5>::default(), |p| array(pts(p))),
+        Some(6) => ens_bs(&order, DomTrees::<6>::default(), |p| array(pts(p))),
+        Some(7) => ens_bs(&order, DomTrees::<7>::default(), |p| array(pts(p))),
+        Some(8) => ens_bs(&order, DomTrees::<8>::default(), |p| array(pts(p))),
+        _ => ens_bs(&order, Scan(Vec::new()), pts),
     }
-    let two = points.first().is_some_and(|p| p.as_ref().len() == 2);
-    let mut fronts: Vec<Vec<usize>> = Vec::new();
-    for &p in &order {
-        let pp = points[p].as_ref();
-        // a front is "dominating" p if one of its members dominates p; the predicate is
-        // monotone over front indices, so binary-search the first non-dominating front
-        let dominated_by = |front: &Vec<usize>| {
-            if two {
-                front
-                    .last()
-                    .is_some_and(|&q| dominates(points[q].as_ref(), pp))
-            } else {
-                front
-                    .iter()
-                    .rev()
-                    .any(|&q| dominates(points[q].as_ref(), pp))
-            }
-        };
-        let (mut lo, mut hi) = (0, fronts.len());
-        while lo < hi {
-            let mid = (lo + hi) / 2;
-            if dominated_by(&fronts[mid]) {
-                lo = mid + 1;
-            } else {
-                hi = mid;
-            }
-        }
-        if lo == fronts.len() {
-            fronts.push(vec![p]);
-        } else {
-            fronts[lo].push(p);
-        }
-    }
-    fronts
 }
 
-/// ENS-BS in three objectives with a `(f2, f3)` staircase per front: the member with the
-/// largest `f2 <= p2` has the smallest `f3` among those, so it dominates `p` if any member
-/// does (an exact duplicate of `p` in the staircase implies no member dominates `p`).
-fn sort3<T: AsRef<[f64]>>(points: &[T], order: &[usize]) -> Vec<Vec<usize>> {
-    let mut fronts: Vec<Vec<usize>> = Vec::new();
-    let mut stairs: Vec<BTreeMap<u64, usize>> = Vec::new();
-    for &p in order {
-        let pp = points[p].as_ref();
-        let k2 = ordered_key(pp[1]);
-        let dominated_by = |s: &BTreeMap<u64, usize>| {
-            s.range(..=k2)
-                .next_back()
-                .is_some_and(|(_, &q)| dominates(points[q].as_ref(), pp))
-        };
-        let (mut lo, mut hi) = (0, fronts.len());
+/// The first `M` values of `p` (zeros past its end).
+fn array<const M: usize>(p: &[f64]) -> [f64; M] {
+    let mut a = [0.0; M];
+    for (a, &v) in a.iter_mut().zip(p) {
+        *a = v;
+    }
+    a
+}
+
+/// Indices of `points` in lexicographic order, equal points in index order: a sort on the
+/// first objective, then a stable lexicographic sort of each run of ties.
+fn lexicographic_order<T: AsRef<[f64]>>(points: &[T]) -> Vec<usize> {
+    let first = |i: usize| points[i].as_ref().first().copied().unwrap_or(0.0);
+    let mut keyed: Vec<(u64, usize)> = (0..points.len())
+        .map(|i| (ordered_key(first(i)), i))
+        .collect();
+    keyed.sort_unstable();
+    let mut order: Vec<usize> = keyed.iter().map(|&(_, i)| i).collect();
+    let mut start = 0;
+    while start < order.len() {
+        let k = keyed[start].0;
+        let end = start + keyed[start..].partition_point(|&(j, _)| j == k);
+        if end - start > 1 {
+            order[start..end]
+                .sort_by(|&a, &b| lexicographic(points[a].as_ref(), points[b].as_ref()));
+        }
+        start = end;
+    }
+    order
+}
+
+/// Per-front data answering "does a member of front `k` dominate `p`" for points that come
+/// in lexicographic order (every member precedes `p`, so has `f1 <= p1`).
+trait Fronts<P> {
+    /// `true` if a member of front `k` dominates `p`.
+    fn dominated(&self, k: usize, p: &P) -> bool;
+    /// Adds `p` to front `k` (`k` is at most the number of fronts so far).
+    fn add(&mut self, k: usize, p: P);
+}
+
+/// ENS-BS (Zhang, Tian, Cheng and Jin, IEEE TEVC 19(2), 2015): visits the points in
+/// lexicographic `order` and puts each in the first front none of whose members dominates
+/// it, found by binary search (the predicate "front `k` dominates `p`" is monotone in `k`).
+fn ens_bs<P, F: Fronts<P>>(
+    order: &[usize],
+    mut fronts: F,
+    get: impl Fn(usize) -> P,
+) -> Vec<Vec<usize>> {
+    let mut out: Vec<Vec<usize>> = Vec::new();
+    for &i in order {
+        let p = get(i);
+        let (mut lo, mut hi) = (0, out.len());
         while lo < hi {
             let mid = (lo + hi) / 2;
-            if dominated_by(&stairs[mid]) {
+            if fronts.dominated(mid, &p) {
                 lo = mid + 1;
             } else {
                 hi = mid;
             }
         }
-        if lo == fronts.len() {
-            fronts.push(Vec::new());
-            stairs.push(BTreeMap::new());
+        if lo == out.len() {
+            out.push(Vec::new());
         }
-        fronts[lo].push(p);
-        let s = &mut stairs[lo];
+        out[lo].push(i);
+        fronts.add(lo, p);
+    }
+    out
+}
+
+/// Two objectives: a front's members have increasing `f1` and decreasing `f2`, so only the
+/// last one can dominate a later point; this keeps the last member of each front.
+struct Tails(Vec<[f64; 2]>);
+
+impl Fronts<[f64; 2]> for Tails {
+    fn dominated(&self, k: usize, p: &[f64; 2]) -> bool {
+        dominates(&self.0[k], p)
+    }
+    fn add(&mut self, k: usize, p: [f64; 2]) {
+        match self.0.get_mut(k) {
+            Some(t) => *t = p,
+            None => self.0.push(p),
+        }
+    }
+}
+
+/// Three objectives: the `(f2, f3)` staircase of each front in a balanced tree keyed by
+/// `f2`. The member with the largest `f2 <= p2` has the smallest `f3` among those, so it
+/// dominates `p` if any member does (an exact duplicate of `p` in the staircase implies that
+/// no member dominates `p`).
+struct Stairs3(Vec<BTreeMap<u64, [f64; 3]>>);
+
+impl Fronts<[f64; 3]> for Stairs3 {
+    fn dominated(&self, k: usize, p: &[f64; 3]) -> bool {
+        self.0[k]
+            .range(..=ordered_key(p[1]))
+            .next_back()
+            .is_some_and(|(_, q)| dominates(q, p))
+    }
+    fn add(&mut self, k: usize, p: [f64; 3]) {
+        if k == self.0.len() {
+            self.0.push(BTreeMap::new());
+        }
+        let s = &mut self.0[k];
+        let k2 = ordered_key(p[1]);
         if s.range(..=k2)
             .next_back()
-            .is_some_and(|(_, &q)| points[q].as_ref()[2] <= pp[2])
+            .is_some_and(|(_, q)| q[2] <= p[2])
         {
-            continue;
+            return;
         }
-        while let Some((&k, &q)) = s.range(k2..).next() {
-            if points[q].as_ref()[2] >= pp[2] {
-                s.remove(&k);
+        while let Some((&key, q)) = s.range(k2..).next() {
+            if q[2] >= p[2] {
+                s.remove(&key);
             } else {
                 break;
             }
         }
         s.insert(k2, p);
     }
-    fronts
+}
+
+/// Any number of objectives: a scan of the front's members, latest first.
+struct Scan<'a>(Vec<Vec<&'a [f64]>>);
+
+impl<'a> Fronts<&'a [f64]> for Scan<'a> {
+    fn dominated(&self, k: usize, p: &&'a [f64]) -> bool {
+        self.0[k].iter().rev().any(|q| dominates(q, p))
+    }
+    fn add(&mut self, k: usize, p: &'a [f64]) {
+        if k == self.0.len() {
+            self.0.push(Vec::new());
+        }
+        self.0[k].push(p);
+    }
+}
+
+/// Leaf capacity of the dominance trees of [`DomTrees`].
+const BUCKET: usize = 16;
+
+/// A node of a [`DomTrees`] arena.
+enum Node<const M: usize> {
+    /// Points; `cap` is the size at which a split is next tried (it doubles when all the
+    /// points are equal in every objective).
+    Leaf { pts: Vec<[f64; M]>, cap: usize },
+    /// An inner node.
+    Split(Cut),
+}
+
+/// The split of an inner node: points with objective `dim` below `value` go `left`, the
+/// others `right` (node indices).
+struct Cut {
+    dim: usize,
+    value: f64,
+    left: usize,
+    right: usize,
+}
+
+/// Bucket k-d trees over the objectives `2..=M` (one tree per front, in one arena), each
+/// node with the component-wise minimum of its points, answering "does a member dominate
+/// `p`" by visiting only subtrees whose minimum is `<= p` (the idea of ENS-NDT, Gustavsson
+/// and Syberfeldt, IEEE TEVC 22(2), 2018, with a plain k-d tree instead of their NDTree).
+/// Objective 1 is not split on: members precede `p` in lexicographic order.
+struct DomTrees<const M: usize> {
+    nodes: Vec<Node<M>>,
+    /// Component-wise minimum of each node's points (objective 1 unused).
+    mins: Vec<[f64; M]>,
+    /// Root node of each front.
+    roots: Vec<usize>,
+}
+
+impl<const M: usize> Default for DomTrees<M> {
+    fn default() -> Self {
+        Self {
+            nodes: Vec::new(),
+            mins: Vec::new(),
+            roots: Vec::new(),
+        }
+    }
+}
+
+/// `a <= b` in objectives `2..=M`.
+#[inline]
+fn weakly_below<const M: usize>(a: &[f64; M], b: &[f64; M]) -> bool {
+    a[1..].iter().zip(&b[1..]).all(|(x, y)| x <= y)
+}
+
+impl<const M: usize> DomTrees<M> {
+    fn leaf(&mut self, pts: Vec<[f64; M]>) -> usize {
+        let mut min = [f64::INFINITY; M];
+        for q in &pts {
+            for (m, &v) in min.iter_mut().zip(q) {
+                *m = m.min(v);
+            }
+        }
+        self.mins.push(min);
+        self.nodes.push(Node::Leaf { pts, cap: BUCKET });
+        self.nodes.len() - 1
+    }
+
+    /// Splits leaf `at` at the median of the first objective (from `depth` on, cyclically
+    /// over `2..=M`) in which its points differ; doubles its capacity if they differ in none.
+    fn split(&mut self, at: usize, depth: usize) {
+        let Node::Leaf { pts, cap } = &mut self.nodes[at] else {
+            return;
+        };
+        let pts = std::mem::take(pts);
+        let cap = *cap;
+        for t in 0..M - 1 {
+            let dim = 1 + (depth + t) % (M - 1);
+            let mut vals: Vec<f64> = pts.iter().map(|q| q[dim]).collect();
+            vals.sort_by(f64::total_cmp);
+            let value = vals[vals.len() / 2];
+            if value > vals[0] {
+                let (lo, hi): (Vec<[f64; M]>, Vec<[f64; M]>) =
+                    pts.iter().partition(|q| q[dim] < value);
+                let left = self.leaf(lo);
+                let right = self.leaf(hi);
+                self.nodes[at] = Node::Split(Cut {
+                    dim,
+                    value,
+                    left,
+                    right,
+                });
+                return;
+            }
+        }
+        self.nodes[at] = Node::Leaf { pts, cap: 2 * cap };
+    }
+
+    /// `true` if a point of the subtree `at` dominates `p`: it is `<= p` in objectives
+    /// `2..=M` and is not an exact copy of `p`.
+    fn subtree_dominates(&self, at: usize, p: &[f64; M]) -> bool {
+        if !weakly_below(&self.mins[at], p) {
+            return false;
+        }
+        match &self.nodes[at] {
+            Node::Leaf { pts, .. } => pts.iter().any(|q| weakly_below(q, p) && q != p),
+            Node::Split(c) => {
+                self.subtree_dominates(c.left, p)
+                    || (p[c.dim] >= c.value && self.subtree_dominates(c.right, p))
+            }
+        }
+    }
+}
+
+impl<const M: usize> Fronts<[f64; M]> for DomTrees<M> {
+    fn dominated(&self, k: usize, p: &[f64; M]) -> bool {
+        self.subtree_dominates(self.roots[k], p)
+    }
+
+    fn add(&mut self, k: usize, p: [f64; M]) {
+        if k == self.roots.len() {
+            let root = self.leaf(Vec::new());
+            self.roots.push(root);
+        }
+        let (mut at, mut depth) = (self.roots[k], 0);
+        loop {
+            for (m, v) in self.mins[at].iter_mut().zip(p) {
+                *m = m.min(v);
+            }
+            match &mut self.nodes[at] {
+                Node::Split(c) => {
+                    at = if p[c.dim] < c.value { c.left } else { c.right };
+                    depth += 1;
+                }
+                Node::Leaf { pts, cap } => {
+                    pts.push(p);
+                    if pts.len() > *cap {
+                        self.split(at, depth);
+                    }
+                    return;
+                }
+            }
+        }
+    }
 }
 
 /// Rank (front index) of every point, from [`non_dominated_sort`].
@@ -213,11 +426,39 @@ mod tests {
     }
 
     proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(48))]
         #[test]
-        fn ens_equals_naive(m in 2usize..5, raw in proptest::collection::vec(0u8..6, 0..240)) {
-            // coarse values give many ties and duplicates
+        fn ens_equals_naive(m in 1usize..10, raw in proptest::collection::vec(0u8..6, 0..400)) {
+            // coarse values give many ties and duplicates; 1 to 9 objectives cover every
+            // front structure (tails, staircases, k-d trees, scans)
             let pts: Vec<Vec<f64>> = raw.chunks_exact(m).map(|c| c.iter().map(|&v| f64::from(v)).collect()).collect();
+            proptest::prop_assert_eq!(ranks(&pts), naive_ranks(&pts));
+        }
+
+        #[test]
+        fn tree_sort_equals_naive_on_large_sets(
+            m in 3usize..7,
+            n in 100usize..700,
+            seed in 0u64..1000,
+            levels in proptest::sample::select(vec![0u32, 2, 3, 10]),
+        ) {
+            // enough points for many k-d tree splits; continuous values, or a few levels
+            // (ties and duplicates across the splitting planes)
+            use rand::{RngExt, SeedableRng};
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+            let pts: Vec<Vec<f64>> = (0..n)
+                .map(|_| {
+                    (0..m)
+                        .map(|_| {
+                            if levels == 0 {
+                                rng.random::<f64>()
+                            } else {
+                                f64::from(rng.random_range(0..levels))
+                            }
+                        })
+                        .collect()
+                })
+                .collect();
             proptest::prop_assert_eq!(ranks(&pts), naive_ranks(&pts));
         }
     }

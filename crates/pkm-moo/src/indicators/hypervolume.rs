@@ -14,10 +14,14 @@ use crate::error::{MooError, Result};
 ///   staircase, `O(n log n)`;
 /// * `d = 4`: a sweep over the fourth objective that adds each point's exclusive 3-D
 ///   contribution to the running 3-D volume (the idea of HV4D, Guerreiro, Fonseca and
-///   Emmerich, CCCG 2012); each contribution is a sweep in `z` over a 2-D staircase clipped
-///   to the point's box, stopped as soon as the box is covered; `O(n^2 log n)` worst case;
-/// * `d >= 5`: slicing along the last objective down to `d = 4` (Hypervolume by Slicing
-///   Objectives, While, Hingston, Barone and Huband 2006), meant for small sets.
+///   Emmerich, CCCG 2012, and HV4D+, Guerreiro and Fonseca, IEEE TEVC 22(3), 2018). The
+///   3-D set keeps only its non-dominated points, sorted by x and by z; a contribution is
+///   the point's (x, y) box minus the staircase of the points below it in z (built in one
+///   pass in x order), then a sweep in z over the points above, stopped as soon as the box
+///   is covered: `O(n^2)` passes plus `O(log n)` insertions per swept point;
+/// * `d >= 5`: WFG (While, Bradstreet and Barone, IEEE TEVC 16(1), 2012), each point's
+///   exclusive contribution computed in one dimension less from its non-dominated limit
+///   set, down to the 4-D routine.
 ///
 /// # Example
 /// ```
@@ -43,7 +47,7 @@ pub fn hypervolume<T: AsRef<[f64]>>(points: &[T], reference: &[f64]) -> Result<f
     Ok(hv(pts, reference))
 }
 
-fn hv(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
+fn hv(pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     if pts.is_empty() {
         return 0.0;
     }
@@ -52,23 +56,37 @@ fn hv(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
         2 => hv2(pts, r),
         3 => hv3(pts, r),
         4 => hv4(pts, r),
-        d => {
-            pts.sort_by(|a, b| a[d - 1].total_cmp(&b[d - 1]));
-            let mut vol = 0.0;
-            for i in 0..pts.len() {
-                let next = if i + 1 < pts.len() {
-                    pts[i + 1][d - 1]
-                } else {
-                    r[d - 1]
-                };
-                if next > pts[i][d - 1] {
-                    let slice: Vec<&[f64]> = pts[..=i].iter().map(|p| &p[..d - 1]).collect();
-                    vol += hv(slice, &r[..d - 1]) * (next - pts[i][d - 1]);
-                }
-            }
-            vol
-        }
+        _ => wfg(pts, r),
     }
+}
+
+/// WFG (While, Bradstreet and Barone, IEEE TEVC 16(1), 2012) for `d >= 5`: with the points
+/// sorted by decreasing last objective, the part of the union that `p_k` dominates and no
+/// later point does is a slab `[p_k,d, r_d]` over `p_k`'s exclusive (d-1)-D contribution
+/// with respect to the later points, i.e. its box minus the hypervolume of the limit set
+/// `{max(p_k, p_j) : j > k}` (reduced to its non-dominated points), computed recursively
+/// (HV4 at `d - 1 = 4`).
+fn wfg(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
+    let d = r.len();
+    pts.sort_by(|a, b| b[d - 1].total_cmp(&a[d - 1]));
+    let (rl, zr) = (&r[..d - 1], r[d - 1]);
+    let mut vol = 0.0;
+    let mut limit: Vec<f64> = Vec::with_capacity(pts.len() * (d - 1));
+    for (k, p) in pts.iter().enumerate() {
+        let p = &p[..d - 1];
+        let boxed: f64 = p.iter().zip(rl).map(|(a, b)| b - a).product();
+        limit.clear();
+        for q in &pts[k + 1..] {
+            limit.extend(p.iter().zip(*q).map(|(a, b)| a.max(*b)));
+        }
+        let rows: Vec<&[f64]> = limit.chunks_exact(d - 1).collect();
+        let kept: Vec<&[f64]> = crate::sorting::non_dominated(&rows)
+            .into_iter()
+            .map(|i| rows[i])
+            .collect();
+        vol += (zr - pts[k][d - 1]) * (boxed - hv(kept, rl));
+    }
+    vol
 }
 
 fn hv2(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
@@ -146,31 +164,33 @@ impl Staircase for TreeStairs {
     }
 }
 
-/// Vector staircase for the short-lived clipped staircases of the 4-D sweep.
+/// Vector staircase (x ascending) for the short-lived clipped staircases of the 4-D sweep.
 #[derive(Default)]
 struct VecStairs(Vec<(f64, f64)>);
 
 impl VecStairs {
-    fn first_ge(&self, x: f64) -> usize {
-        self.0.partition_point(|&(a, _)| a < x)
-    }
-}
-
-impl Staircase for VecStairs {
-    fn pred(&self, x: f64) -> Option<(f64, f64)> {
-        let i = self.0.partition_point(|&(a, _)| a <= x);
-        i.checked_sub(1).map(|i| self.0[i])
-    }
-    fn succ(&self, x: f64) -> Option<(f64, f64)> {
-        self.0.get(self.first_ge(x)).copied()
-    }
-    fn remove(&mut self, x: f64) {
-        let i = self.first_ge(x);
-        self.0.remove(i);
-    }
-    fn put(&mut self, x: f64, y: f64) {
-        let i = self.first_ge(x);
-        self.0.insert(i, (x, y));
+    /// [`Staircase::insert`] with one binary search and one move of the tail.
+    fn insert(&mut self, px: f64, py: f64, rx: f64, ry: f64) -> f64 {
+        let v = &mut self.0;
+        let i = v.partition_point(|&(a, _)| a < px);
+        let pred = match v.get(i) {
+            Some(&q) if q.0 == px => Some(q),
+            _ => i.checked_sub(1).map(|k| v[k]),
+        };
+        if pred.is_some_and(|(_, qy)| qy <= py) {
+            return 0.0;
+        }
+        let (mut cx, mut ch) = (px, pred.map_or(ry, |(_, qy)| qy));
+        let mut j = i;
+        let mut added = 0.0;
+        while let Some(&(sx, sy)) = v.get(j).filter(|q| q.1 >= py) {
+            added += (sx - cx) * (ch - py);
+            (cx, ch) = (sx, sy);
+            j += 1;
+        }
+        added += (v.get(j).map_or(rx, |q| q.0) - cx) * (ch - py);
+        v.splice(i..j, std::iter::once((px, py)));
+        added
     }
 }
 
@@ -190,34 +210,101 @@ fn hv3(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     vol
 }
 
-/// Exclusive 3-D contribution of `p` to the points `s` (sorted by increasing z).
-fn contribution3(p: &[f64], s: &[[f64; 3]], r: &[f64], stairs: &mut VecStairs) -> f64 {
-    stairs.0.clear();
-    let mut free = (r[0] - p[0]) * (r[1] - p[1]);
+/// Exclusive 3-D contribution of `p` to the points `s`, given sorted by increasing z
+/// (`by_z`) and by increasing x (`by_x`).
+///
+/// The points below `p` in z are clipped to `p`'s (x, y) box and reduced to their staircase
+/// in one pass in x order; the points above are then swept in z, each inserted into the
+/// staircase, until `p`'s box is covered or the reference is reached.
+fn contribution3(
+    p: &[f64],
+    by_z: &[[f64; 3]],
+    by_x: &[[f64; 3]],
+    r: &[f64],
+    stairs: &mut VecStairs,
+) -> f64 {
+    let st = &mut stairs.0;
+    st.clear();
+    // the lowest clipped y among the points with x <= p's x
+    let mut y = r[1];
+    let mut rest = by_x.len();
+    for (k, q) in by_x.iter().enumerate() {
+        if q[0] > p[0] {
+            rest = k;
+            break;
+        }
+        if q[2] <= p[2] {
+            y = y.min(q[1].max(p[1]));
+        }
+    }
+    if y < r[1] {
+        st.push((p[0], y));
+    }
+    for q in &by_x[rest..] {
+        if q[2] <= p[2] && q[1].max(p[1]) < y {
+            y = q[1].max(p[1]);
+            match st.last_mut() {
+                Some(last) if last.0 == q[0] => last.1 = y,
+                _ => st.push((q[0], y)),
+            }
+        }
+    }
+    let covered: f64 = st
+        .iter()
+        .enumerate()
+        .map(|(k, &(x, y))| (st.get(k + 1).map_or(r[0], |n| n.0) - x) * (r[1] - y))
+        .sum();
+    let mut free = (r[0] - p[0]) * (r[1] - p[1]) - covered;
     let (mut z, mut c) = (p[2], 0.0);
-    for q in s {
-        let zq = q[2].max(p[2]);
-        c += free * (zq - z);
-        z = zq;
-        let (cx, cy) = (q[0].max(p[0]), q[1].max(p[1]));
-        if cx == p[0] && cy == p[1] {
+    for q in &by_z[by_z.partition_point(|q| q[2] <= p[2])..] {
+        if stairs.0.first() == Some(&(p[0], p[1])) {
             return c;
         }
-        free -= stairs.insert(cx, cy, r[0], r[1]);
+        c += free * (q[2] - z);
+        z = q[2];
+        free -= stairs.insert(q[0].max(p[0]), q[1].max(p[1]), r[0], r[1]);
+    }
+    if stairs.0.first() == Some(&(p[0], p[1])) {
+        return c;
     }
     c + free * (r[2] - z)
 }
 
+/// Replaces the points of `list` (sorted by coordinate `k`) that `p` weakly dominates by `p`,
+/// placed after its equals in coordinate `k`, and returns how many were dropped. Only points
+/// with `q[k] >= p[k]` can be dominated, so the scan starts there; with `scan = false` `p` is
+/// only inserted (the caller knows that nothing is dominated).
+fn replace_dominated(list: &mut Vec<[f64; 3]>, p: [f64; 3], k: usize, scan: bool) -> usize {
+    let from = list.partition_point(|q| q[k] < p[k]);
+    let len = list.len();
+    if scan {
+        let mut kept = from;
+        for i in from..len {
+            let q = list[i];
+            if !(p[0] <= q[0] && p[1] <= q[1] && p[2] <= q[2]) {
+                list[kept] = q;
+                kept += 1;
+            }
+        }
+        list.truncate(kept);
+    }
+    let at = list.partition_point(|q| q[k] <= p[k]);
+    list.insert(at, p);
+    len + 1 - list.len()
+}
+
 fn hv4(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     pts.sort_by(|a, b| a[3].total_cmp(&b[3]));
-    let mut s: Vec<[f64; 3]> = Vec::with_capacity(pts.len());
+    let mut by_z: Vec<[f64; 3]> = Vec::with_capacity(pts.len());
+    let mut by_x: Vec<[f64; 3]> = Vec::with_capacity(pts.len());
     let mut stairs = VecStairs::default();
     let (mut v3, mut vol) = (0.0, 0.0);
     for i in 0..pts.len() {
         let p = pts[i];
-        v3 += contribution3(p, &s, r, &mut stairs);
-        let at = s.partition_point(|q| q[2] <= p[2]);
-        s.insert(at, [p[0], p[1], p[2]]);
+        v3 += contribution3(p, &by_z, &by_x, r, &mut stairs);
+        // the 3-D union is unchanged by dropping the points p weakly dominates
+        let dropped = replace_dominated(&mut by_z, [p[0], p[1], p[2]], 2, true);
+        replace_dominated(&mut by_x, [p[0], p[1], p[2]], 0, dropped > 0);
         let next = if i + 1 < pts.len() {
             pts[i + 1][3]
         } else {
@@ -292,10 +379,77 @@ mod tests {
         assert!(hypervolume(&[[0.0, 0.0, 0.0]], &[1.0, 1.0]).is_err());
     }
 
+    /// Hypervolume by slicing objectives (While, Hingston, Barone and Huband 2006) down to a
+    /// 1-D segment: a second, slow method for sets too large for inclusion-exclusion.
+    fn slicing(pts: &[Vec<f64>], r: &[f64]) -> f64 {
+        let d = r.len();
+        let mut live: Vec<&Vec<f64>> = pts
+            .iter()
+            .filter(|p| p.iter().zip(r).all(|(a, b)| a < b))
+            .collect();
+        if live.is_empty() {
+            return 0.0;
+        }
+        if d == 1 {
+            return r[0] - live.iter().map(|p| p[0]).fold(f64::INFINITY, f64::min);
+        }
+        live.sort_by(|a, b| a[d - 1].total_cmp(&b[d - 1]));
+        let mut vol = 0.0;
+        for i in 0..live.len() {
+            let top = live.get(i + 1).map_or(r[d - 1], |q| q[d - 1]);
+            let slice: Vec<Vec<f64>> = live[..=i].iter().map(|p| p[..d - 1].to_vec()).collect();
+            vol += slicing(&slice, &r[..d - 1]) * (top - live[i][d - 1]);
+        }
+        vol
+    }
+
+    /// Random points in the unit cube: continuous, or on a coarse grid (ties, duplicates),
+    /// or on the unit sphere (mutually non-dominated).
+    fn random_set(
+        rng: &mut rand_chacha::ChaCha8Rng,
+        n: usize,
+        d: usize,
+        kind: usize,
+    ) -> Vec<Vec<f64>> {
+        (0..n)
+            .map(|_| {
+                let p: Vec<f64> = (0..d)
+                    .map(|_| match kind {
+                        0 => f64::from(rng.random_range(0..4u8)) / 4.0,
+                        _ => rng.random::<f64>(),
+                    })
+                    .collect();
+                if kind == 2 {
+                    let norm = p.iter().map(|a| a * a).sum::<f64>().sqrt().max(1e-300);
+                    p.iter().map(|a| a / norm).collect()
+                } else {
+                    p
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn equals_slicing_on_larger_sets() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(12);
+        for (d, n) in [(3, 150), (4, 70), (5, 24), (6, 12)] {
+            for kind in 0..3 {
+                let pts = random_set(&mut rng, n, d, kind);
+                let r = vec![1.1; d];
+                let slow = slicing(&pts, &r);
+                let fast = hypervolume(&pts, &r).unwrap();
+                assert!(
+                    (slow - fast).abs() <= 1e-12 * slow.max(1.0),
+                    "d = {d}, n = {n}, kind {kind}: {slow} vs {fast}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn equals_inclusion_exclusion_on_random_sets() {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
-        for d in 2..=5 {
+        for d in 2..=6 {
             for trial in 0..60 {
                 let n = 1 + trial % 12;
                 // a mix of continuous and coarse (tied) coordinates
