@@ -1,13 +1,60 @@
 #![doc = include_str!("../README.md")]
 //!
-//! # Maturity
+//! # What is mature
 //!
-//! * `kinematics`: the `Mechanism` trait, indices, workspace search and the 3-PRR are complete
-//!   and tested against finite differences and the thesis equations.
-//! * The other crates are being built; each crate's documentation says what it holds.
+//! "Mature" here means: the model is complete for the thesis' studies, checked against an
+//! independent computation (finite differences, energy balance, a second method, analytic
+//! fronts), compared with the thesis' tables where the thesis gives numbers, and every
+//! difference is explained in `docs/validation.md`. The performance targets of the issues are
+//! tracked in `docs/performance.md`; the ones not met are listed below as open.
+//!
+//! * [`kinematics`]: **mature.** The [`Mechanism`](kinematics::Mechanism) trait and its
+//!   finite-difference checks ([`kinematics::validation`]), conditioning indices, the regular
+//!   workspace search, the 3-PRR (eqs. 2.13-2.31, with the errors of (2.15) and (2.30)
+//!   documented), the Orthoglide 3-axis (Tables 3.1, 3.10, 4.1-4.3 reproduced, with one new
+//!   erratum in Table 3.1), the 2-dof
+//!   spherical wrist (Tables 3.3-3.5, 3.8; Annex A re-derived where damaged), their
+//!   composition into the Orthoglide 5-axis, and the test trajectories. The 3-PRR hot path
+//!   (IK, normalized Jacobian, 1/kappa) meets its target (< 0.5 us per pose).
+//! * [`stiffness`]: **mature.** VJM and MSA agree to round-off on the same beam model; the
+//!   3-PRR stiffness meets its target (< 2 us per pose). The thesis prints no stiffness value,
+//!   so there is no table to compare with; which reading of the g6 threshold (erratum 11) the
+//!   Table 2.4 designs satisfy is open.
+//! * [`dynamics`]: **mature.** Virtual work = Lagrangian, power balance to 1e-9, wrist
+//!   Newton-Euler = virtual work to 1e-8, the 3-PRR masses of Table 2.4 within the rounding of
+//!   the printed radii; the Orthoglide inverse dynamics plus total and per-leg shaking forces at
+//!   one sample meets its target (< 2 us; about 0.5 us measured, one fused pass).
+//! * [`motors`]: **mature.** Table 3.12 within 0.1 %, the catalogue of Tables 3.7 and 3.13,
+//!   sizing checks, the electric energy model. The chapter-3 selection reaches the thesis'
+//!   choice (M3 with `eta = 4/3`) with eq. (3.22) as printed; eq. (3.22) lacks a factor
+//!   `eta^2`; with the energy-consistent form the same motor ranks first but is 1 % short of
+//!   power (`docs/validation/motor_selection.md`).
+//! * [`moo`]: **mature in quality** (ZDT1 and DTLZ2 at pymoo's budgets meet the HV and IGD
+//!   bounds; runs are deterministic for a seed on any number of threads; checkpoints resume
+//!   exactly). **Open:** the one-core ZDT1 time (target 45 ms, about 70 ms CPU measured, 30
+//!   times faster than pymoo here); the hypervolume and sorting targets are met in CPU time
+//!   but not shown in wall time on the loaded machine (`docs/performance/moo.md`).
+//! * [`design`]: **working.** The 3-PRR study of problem (2.55) runs at the thesis' budget; its
+//!   front dominates the Table 2.4 designs under our model (hypervolume 3315 against 2094 kg m),
+//!   and every Pareto design stays feasible on a grid twice as fine. Our `R_w` of the Table 2.4
+//!   designs is within 4 % of the thesis' for II and III but 80 % above it for design I (the
+//!   thesis' home posture is unknown). **Open:** the time of one design evaluation (< 20 ms)
+//!   is met for design I only, and the thesis-budget run (< 60 s) is not shown on this machine
+//!   (`docs/validation/design.md`, `docs/performance/design.md`).
+//! * [`pathplace`]: **working, illustrative numbers.** The chapter-4 placement problems run
+//!   (the mono-objective search and the 4-objective run meet their time targets), but the
+//!   motors' electric constants are not in the thesis (assumed), so energies can be compared
+//!   with Tables 4.4 and 4.6 only by ranking and ratio. **Open:** the time of one evaluation
+//!   (target 0.3 ms, about 0.5 ms measured on a loaded machine) and of a 41 x 41 x 19 map
+//!   (`docs/performance/pathplace.md`).
+//! * [`report`], [`thesis`] and the `pkm` command (crate `pkm-cli`): new; they assemble the
+//!   crates above into the reports of `pkm reproduce`.
+//!
+//! The [`prelude`] gathers the traits and types most programs use.
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod prelude;
 pub mod thesis;
 
 pub use pkm_design as design;
@@ -18,3 +65,15 @@ pub use pkm_motors as motors;
 pub use pkm_pathplace as pathplace;
 pub use pkm_report as report;
 pub use pkm_stiffness as stiffness;
+
+/// The guide's pages that hold Rust code, compiled and run as doctests so that their examples
+/// stay correct (the tutorial's blocks are quotes of `examples/tutorial_3rpr.rs`, checked by
+/// `tests/tutorial.rs`).
+#[cfg(doctest)]
+mod guide {
+    #[doc = include_str!("../docs/guide/getting-started.md")]
+    struct GettingStarted;
+
+    #[doc = include_str!("../docs/guide/concepts.md")]
+    struct Concepts;
+}
