@@ -1,13 +1,15 @@
 //! Benchmarks of path placement: one evaluation of the 0.03 m x 0.06 m rectangle at 0.66 m/s
 //! sampled at 1 kHz (target < 0.3 ms), against the bare inverse dynamics along the same
-//! samples as a baseline.
+//! samples as a baseline; the mono-objective search, a 41 x 41 map and the 4-objective run.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pkm_dynamics::{BodyKinematics, InverseDynamics, MotionState, OrthoglideDynamics};
 use pkm_kinematics::WorkingMode;
+use pkm_moo::LocalOptions;
 use pkm_pathplace::orthoglide::{FEED_RATE, orthoglide_3axis_rectangle};
+use pkm_pathplace::{Bound, Objective, PlacementVariables, Sense, place_mono, place_multi, scan};
 
 fn evaluation(c: &mut Criterion) {
     let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
@@ -39,5 +41,43 @@ fn evaluation(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, evaluation);
+/// The searches of the targets: a mono-objective multi-start (4 starts x 300
+/// evaluations), a 41 x 41 map (one (x, y) slice of the 41 x 41 x 19 map) and the
+/// 4-objective run of 4000 evaluations.
+fn searches(c: &mut Criterion) {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+    let mut group = c.benchmark_group("placement_search");
+    group.sample_size(10);
+    let options = LocalOptions {
+        max_evaluations: 300,
+        ..LocalOptions::default()
+    };
+    group.bench_function("mono_energy_4x300", |b| {
+        b.iter(|| place_mono(&problem, Objective::Energy, Sense::Minimize, 4, options, 1).unwrap())
+    });
+    let slice = problem.clone().with_variables(
+        PlacementVariables::new([
+            Bound::Free {
+                lower: -0.127,
+                upper: 0.073,
+            },
+            Bound::Free {
+                lower: -0.127,
+                upper: 0.073,
+            },
+            Bound::Fixed(0.0),
+            Bound::Fixed(0.0),
+            Bound::Fixed(0.0),
+            Bound::Fixed(0.0),
+        ])
+        .unwrap(),
+    );
+    group.bench_function("map_41x41", |b| b.iter(|| scan(&slice, &[41, 41]).unwrap()));
+    group.bench_function("nsga3_4000", |b| {
+        b.iter(|| place_multi(&problem, 56, 4000, 7).unwrap())
+    });
+    group.finish();
+}
+
+criterion_group!(benches, evaluation, searches);
 criterion_main!(benches);

@@ -3,7 +3,8 @@
 //! and the constraints (4.20).
 
 use nalgebra::Vector3;
-use pkm_dynamics::{ExternalWrench, MotionState};
+use pkm_dynamics::{ExternalWrench, MotionState, cutting_wrench};
+use pkm_kinematics::indices::inverse_condition_number;
 use pkm_kinematics::trajectory::PathPlacement;
 use pkm_kinematics::{KinematicsError, Mechanism, WorkingMode};
 use pkm_motors::electric::energy;
@@ -70,6 +71,10 @@ pub struct PlacementReport {
     pub peak_rate: [f64; 3],
     /// Peak `|tau_i|` of each motor (N m); their maximum is `tau_max` (4.18).
     pub peak_torque: [f64; 3],
+    /// Smallest inverse condition number `1/kappa` (eq. 2.3, in `[0, 1]`) of the inverse
+    /// kinematic Jacobian along the path (beyond the thesis, a manipulability objective);
+    /// `None` unless the problem computes it ([`PlacementProblem::with_conditioning`]).
+    pub min_inverse_condition: Option<f64>,
     /// Constraint values `g <= 0` of (4.20), normalized: per joint, lower range, upper
     /// range (by the range width), rate and torque (by their limits).
     pub constraints: [f64; 12],
@@ -124,6 +129,7 @@ pub struct PlacementProblem<D> {
     variables: PlacementVariables,
     cutting: Option<CuttingLoad>,
     regeneration: Regeneration,
+    conditioning: bool,
 }
 
 impl<D: PlacementDynamics> PlacementProblem<D> {
@@ -151,6 +157,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             variables,
             cutting: None,
             regeneration: Regeneration::Recovered,
+            conditioning: false,
         })
     }
 
@@ -165,6 +172,16 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
     #[must_use]
     pub fn with_regeneration(mut self, regeneration: Regeneration) -> Self {
         self.regeneration = regeneration;
+        self
+    }
+
+    /// The same problem, computing (or not) the conditioning of the Jacobian along the path
+    /// ([`PlacementReport::min_inverse_condition`], needed by
+    /// [`Objective::Conditioning`](crate::Objective::Conditioning)); off by default, it
+    /// costs one Jacobian per sample.
+    #[must_use]
+    pub fn with_conditioning(mut self, on: bool) -> Self {
+        self.conditioning = on;
         self
     }
 
@@ -232,13 +249,22 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             placement.vector_to_base(&self.cutting.map_or_else(Vector3::z, |c| c.tool_axis()));
         for (k, s) in states.iter().enumerate() {
             let state = self.motion_state(&placement, k)?;
+            if self.conditioning {
+                let robot = self.dynamics.mechanism();
+                let j = robot.jacobian(state.x(), state.q()).map_err(|e| {
+                    KinematicsError::AtSample {
+                        sample: k,
+                        time: s.time,
+                        source: Box::new(e),
+                    }
+                })?;
+                acc.conditioning = acc.conditioning.min(inverse_condition_number(&j));
+            }
             let wrench = self.wrench(&axis, &state, k, s.time)?;
-            let sample = self.dynamics.evaluate(&state, wrench.as_slice())?;
-            let limbs = self.dynamics.limb_shaking_forces(&state)?.unwrap_or([
-                sample.shaking_force,
-                Vector3::zeros(),
-                Vector3::zeros(),
-            ]);
+            let (sample, limbs) = self
+                .dynamics
+                .evaluate_placement(&state, wrench.as_slice())?;
+            let limbs = limbs.unwrap_or([sample.shaking_force, Vector3::zeros(), Vector3::zeros()]);
             acc.add_shaking(&limbs);
             time.push(s.time);
             let mut power = 0.0;
@@ -280,7 +306,8 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         Ok(MotionState::new(s.x, s.xdot, s.xddot, q, qdot, qddot)?)
     }
 
-    /// The cutting wrench at a state, if there is a cutting load.
+    /// The cutting wrench at a state, if there is a cutting load
+    /// ([`cutting_wrench`] of `pkm-dynamics` with the placed tool axis `axis`).
     fn wrench(
         &self,
         axis: &Vector3<f64>,
@@ -291,13 +318,16 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         let Some(cut) = &self.cutting else {
             return Ok(None);
         };
-        let force = cut
-            .force(axis, state.xdot())
-            .ok_or(PathPlaceError::NoFeedDirection { sample, time })?;
-        Ok(Some(ExternalWrench::force_at(
+        let across = state.xdot() - axis * axis.dot(state.xdot());
+        if across.norm() <= 1e-12 * state.xdot().norm() || across.norm() == 0.0 {
+            return Err(PathPlaceError::NoFeedDirection { sample, time });
+        }
+        Ok(Some(cutting_wrench(
             cut.body(),
             cut.point(),
-            force,
+            axis,
+            state.xdot(),
+            &cut.forces(),
         )?))
     }
 
@@ -370,6 +400,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             joint_range: acc.range,
             peak_rate: acc.rate,
             peak_torque: acc.torque,
+            min_inverse_condition: self.conditioning.then_some(acc.conditioning),
             constraints,
             violations,
         }
@@ -385,6 +416,7 @@ struct Accumulator {
     limb_max: [Vector3<f64>; 3],
     shaking_max: f64,
     work: f64,
+    conditioning: f64,
 }
 
 impl Default for Accumulator {
@@ -397,6 +429,7 @@ impl Default for Accumulator {
             limb_max: [Vector3::repeat(f64::NEG_INFINITY); 3],
             shaking_max: 0.0,
             work: 0.0,
+            conditioning: 1.0,
         }
     }
 }

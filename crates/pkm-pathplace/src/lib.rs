@@ -15,8 +15,11 @@
 //! * [`place_mono`]: mono-objective placement (4.21) by multi-start constrained local
 //!   search, reporting whether the starts agree; [`scan`]: dense grids of placements (figs.
 //!   4.13-4.16); [`place_multi`]: the 4-objective placement (4.30) by NSGA-III with the
-//!   min/max table of Table 4.6 and the correlation matrix of fig. 4.22;
-//! * [`orthoglide`]: the Orthoglide 3-axis study of sec. 4.3-4.4.
+//!   min/max table of Table 4.6 and the correlation matrix of fig. 4.22; beyond the thesis,
+//!   [`Objective::Conditioning`] (the worst condition number of the Jacobian along the
+//!   path) as a further objective;
+//! * [`orthoglide`]: the Orthoglide 3-axis problem of sec. 4.3; [`study`]: the study of
+//!   sec. 4.4 (Tables 4.4 and 4.6, figs. 4.13-4.22) returning data and a report.
 //!
 //! The motor's electric constants of the Orthoglide study are ASSUMED values (the thesis
 //! does not give them, see `pkm-motors`' catalogue): energies are illustrative, only their
@@ -52,11 +55,12 @@ pub mod model;
 pub mod optimize;
 pub mod orthoglide;
 pub mod path;
+pub mod study;
 pub mod variables;
 
 pub use error::{PathPlaceError, Result};
 pub use evaluate::{PlacementProblem, PlacementReport, Violation};
-pub use model::{ActuatorLimits, CuttingLoad, PlacementDynamics};
+pub use model::{ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementSample};
 pub use optimize::{
     Extremes, FourObjectives, MonoResult, MultiResult, Objective, Sense, SingleObjective,
     place_mono, place_multi, scan,

@@ -4,41 +4,49 @@
 use nalgebra::Vector3;
 use pkm_dynamics::mechanisms::orthoglide::PLATFORM;
 use pkm_dynamics::{
-    CuttingForces, DynamicsError, InverseDynamics, MotionState, OrthoglideDynamics,
+    CuttingForces, DynamicsError, DynamicsSample, ExternalWrench, InverseDynamics, MotionState,
+    OrthoglideDynamics,
 };
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
 
+/// A dynamic sample and, when the model splits it by limb, the shaking force of each limb
+/// (N, base frame), eq. (4.25).
+pub type PlacementSample = (DynamicsSample<3>, Option<[Vector3<f64>; 3]>);
+
 /// A translational machine (operational coordinates = tool-tip position in `F_b`, m) with
 /// inverse dynamics, as path placement needs it.
 ///
-/// Only [`limb_shaking_forces`](Self::limb_shaking_forces) may be specialized: when a model
+/// Only [`evaluate_placement`](Self::evaluate_placement) may be specialized: when a model
 /// gives the shaking force of each limb (eq. 4.25), the indices (4.13)-(4.16) sum over the
 /// limbs as the thesis does; otherwise the whole mechanism counts as one limb and its total
 /// shaking force (4.24) is used.
 pub trait PlacementDynamics: InverseDynamics<3> {
-    /// Shaking force transmitted to the base by each limb (N, base frame), eq. (4.25), or
-    /// `None` when the model does not split it by limb.
+    /// The dynamic sample at `state` under `wrenches` and the shaking force transmitted to
+    /// the base by each limb (N, base frame), eq. (4.25), or `None` when the model does not
+    /// split it by limb. The default is [`InverseDynamics::evaluate`] without the split.
     ///
     /// # Errors
     /// Those of the dynamic model.
-    fn limb_shaking_forces(
+    fn evaluate_placement(
         &self,
         state: &MotionState<3>,
-    ) -> std::result::Result<Option<[Vector3<f64>; 3]>, DynamicsError> {
-        let _ = state;
-        Ok(None)
+        wrenches: &[ExternalWrench],
+    ) -> std::result::Result<PlacementSample, DynamicsError> {
+        Ok((self.evaluate(state, wrenches)?, None))
     }
 }
 
-/// The Orthoglide 3-axis: per-leg forces of eq. (4.25) as printed (platform mass counted in
-/// every leg), see [`OrthoglideDynamics::leg_shaking_forces`].
+/// The Orthoglide 3-axis: one pass of [`OrthoglideDynamics::evaluate_with_leg_forces`],
+/// per-leg forces of eq. (4.25) as printed (platform mass counted in every leg).
 impl PlacementDynamics for OrthoglideDynamics {
-    fn limb_shaking_forces(
+    fn evaluate_placement(
         &self,
         state: &MotionState<3>,
-    ) -> std::result::Result<Option<[Vector3<f64>; 3]>, DynamicsError> {
-        self.leg_shaking_forces(state).map(Some)
+        wrenches: &[ExternalWrench],
+    ) -> std::result::Result<PlacementSample, DynamicsError> {
+        let s = self.evaluate_with_leg_forces(state, wrenches)?;
+        Ok((s.dynamics, Some(s.leg_shaking_forces)))
     }
 }
 
@@ -86,7 +94,8 @@ impl ActuatorLimits {
 }
 
 /// Cutting forces of sec. 4.3.2 applied at a point of a body, along the feed direction (the
-/// tool-tip velocity) and a tool axis fixed in the path frame.
+/// tool-tip velocity) and a tool axis fixed in the path frame; the force is
+/// [`CuttingForces::force`] of `pkm-dynamics`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct CuttingLoad {
@@ -161,21 +170,5 @@ impl CuttingLoad {
     #[must_use]
     pub fn tool_axis(&self) -> Vector3<f64> {
         self.tool_axis
-    }
-
-    /// The force (N, base frame) for the tool axis `axis` (unit, base frame) and the tool
-    /// velocity `velocity` (base frame): `-F_f t + F_a a + F_r (a x t)`, `t` the unit feed
-    /// direction (the velocity without its component along the axis). `None` when the tool
-    /// does not move across the axis.
-    #[must_use]
-    pub fn force(&self, axis: &Vector3<f64>, velocity: &Vector3<f64>) -> Option<Vector3<f64>> {
-        let along = velocity - axis * axis.dot(velocity);
-        let norm = along.norm();
-        if norm <= 1e-12 * velocity.norm() || !norm.is_finite() || norm == 0.0 {
-            return None;
-        }
-        let t = along / norm;
-        let f = self.forces;
-        Some(-t * f.feed + axis * f.axial + axis.cross(&t) * f.radial)
     }
 }

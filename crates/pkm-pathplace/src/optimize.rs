@@ -22,6 +22,10 @@ pub enum Objective {
     ShakingMax,
     /// `tau_max` (N m), eqs. (4.18)-(4.19).
     MaxTorque,
+    /// Beyond the thesis (its future work, sec. 4.5): the largest condition number `kappa`
+    /// of the inverse kinematic Jacobian along the path (eq. 2.3),
+    /// `1 / PlacementReport::min_inverse_condition`, >= 1: the worst kinematic isotropy met.
+    Conditioning,
 }
 
 impl Objective {
@@ -33,7 +37,8 @@ impl Objective {
         Self::MaxTorque,
     ];
 
-    /// Position in [`PlacementReport::objectives`].
+    /// Position in [`PlacementReport::objectives`] (4 for [`Objective::Conditioning`],
+    /// which is not one of the four of (4.30)).
     #[must_use]
     pub fn index(self) -> usize {
         match self {
@@ -41,6 +46,26 @@ impl Objective {
             Self::ShakingVariation => 1,
             Self::ShakingMax => 2,
             Self::MaxTorque => 3,
+            Self::Conditioning => 4,
+        }
+    }
+
+    /// The objective's value in `report`, the energy under `mode` (J, N, N, N m, or the
+    /// dimensionless `kappa`; `+inf` at a singular posture).
+    ///
+    /// # Errors
+    /// [`PathPlaceError::InvalidParameter`] for [`Objective::Conditioning`] when the report
+    /// has no conditioning (see [`PlacementProblem::with_conditioning`]).
+    pub fn value(self, report: &PlacementReport, mode: pkm_motors::Regeneration) -> Result<f64> {
+        match self {
+            Self::Conditioning => report.min_inverse_condition.map(|c| 1.0 / c).ok_or(
+                PathPlaceError::InvalidParameter {
+                    name: "objective Conditioning",
+                    value: 4.0,
+                    reason: "needs PlacementProblem::with_conditioning(true)",
+                },
+            ),
+            _ => Ok(report.objectives(mode)[self.index()]),
         }
     }
 }
@@ -88,7 +113,7 @@ impl<D: PlacementDynamics> Problem for SingleObjective<'_, D> {
     }
     fn evaluate(&self, x: &[f64]) -> std::result::Result<Evaluation, EvaluationError> {
         let r = self.problem.evaluate_free(x)?;
-        let f = r.objectives(self.problem.regeneration())[self.objective.index()];
+        let f = self.objective.value(&r, self.problem.regeneration())?;
         let f = match self.sense {
             Sense::Minimize => f,
             Sense::Maximize => -f,

@@ -5,7 +5,9 @@ use std::f64::consts::FRAC_PI_2;
 
 use pkm_dynamics::OrthoglideDynamics;
 use pkm_kinematics::WorkingMode;
-use pkm_motors::{Actuator, BallScrew, BallScrewSpec, Catalogue, DriveChain, Transmission};
+use pkm_motors::{
+    Actuator, BallScrew, BallScrewSpec, Catalogue, DriveChain, Regeneration, Transmission,
+};
 
 use crate::error::Result;
 use crate::evaluate::PlacementProblem;
@@ -15,6 +17,20 @@ use crate::variables::PlacementVariables;
 
 /// Feed rate of sec. 4.3.2 and Table 4.6: `V_p = 0.66 m/s` (40 m/min).
 pub const FEED_RATE: f64 = 0.66;
+
+/// How the study's energy objective treats regenerated energy: DISSIPATED, i.e. (4.10)
+/// integrates the power each motor draws, `max(P_T, 0)`, and the power a braking motor
+/// returns is lost (in a brake resistor), not passed to another motor.
+///
+/// The reading follows from the thesis' own results (docs/validation/pathplace.md): with the
+/// signed integral, at the isotropic point (Jacobian about the identity) the Joule energy
+/// is invariant under a rotation `phi` of the path (a sum of squared force components) and
+/// the electromotive energy is the net work of the cutting forces, the same for every
+/// placement, so the strong dependence on `phi` of figs. 4.15-4.16 and Table 4.6 (minimum
+/// at 0 deg, maximum at 45 deg) could not appear. Counting only the drawn power, the
+/// radial cutting force (215 N across the feed) costs energy wherever two actuators share
+/// one side of the rectangle (one drives, the other brakes), which is that dependence.
+pub const STUDY_REGENERATION: Regeneration = Regeneration::Dissipated;
 
 /// Sampling step of the study: 1 ms (1 kHz; the thesis does not give its step).
 pub const SAMPLING_STEP: f64 = 1e-3;
@@ -60,7 +76,8 @@ pub fn orthoglide_3axis_variables(dynamics: &OrthoglideDynamics) -> Result<Place
 /// The placement problem (4.29)-(4.30) for the rectangle `width x length` (m) of sec. 4.3.2
 /// at `speed` (m/s), sampled every [`SAMPLING_STEP`], with the cutting forces of sec. 4.3.2,
 /// the limits of Table 4.2, the masses of Table 4.3, gravity along `-Z_b` (the default of
-/// `pkm-dynamics`; the thesis does not give it) and regenerated energy recovered (4.10).
+/// `pkm-dynamics`; the thesis does not give it) and the energy (4.10) read with
+/// [`STUDY_REGENERATION`].
 ///
 /// # Errors
 /// [`crate::PathPlaceError::Kinematics`] for a non-positive size or speed.
@@ -76,7 +93,8 @@ pub fn orthoglide_3axis_rectangle(
 }
 
 /// The Orthoglide 3-axis placement problem of `dynamics` (e.g. without gravity) along
-/// `path`, with the drives, limits, variables and cutting load of the study.
+/// `path`, with the drives, limits, variables, cutting load and [`STUDY_REGENERATION`] of
+/// the study.
 ///
 /// # Errors
 /// As [`orthoglide_3axis_drive`].
@@ -94,5 +112,6 @@ pub fn orthoglide_3axis_problem(
         path,
         variables,
     )?
-    .with_cutting(CuttingLoad::ORTHOGLIDE_SEC_4_3_2))
+    .with_cutting(CuttingLoad::ORTHOGLIDE_SEC_4_3_2)
+    .with_regeneration(STUDY_REGENERATION))
 }

@@ -3,7 +3,9 @@
 
 use pkm_moo::LocalOptions;
 use pkm_motors::Regeneration;
-use pkm_pathplace::orthoglide::{FEED_RATE, SAMPLING_STEP, orthoglide_3axis_rectangle};
+use pkm_pathplace::orthoglide::{
+    FEED_RATE, SAMPLING_STEP, STUDY_REGENERATION, orthoglide_3axis_rectangle,
+};
 use pkm_pathplace::{Objective, PathSamples, Sense, place_mono, scan};
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -125,15 +127,122 @@ fn gain_shrinks_as_the_rectangle_grows() {
         .best
         .unwrap();
         assert!(best.is_feasible() && worst.is_feasible());
-        let (lo, hi) = (
-            best.total_energy(Regeneration::Recovered),
-            worst.total_energy(Regeneration::Recovered),
-        );
+        let mode = problem.regeneration();
+        let (lo, hi) = (best.total_energy(mode), worst.total_energy(mode));
         100.0 * (hi - lo) / hi
     };
     let (small, large) = (gain(0.02), gain(0.08));
     println!("gain W = 0.02: {small:.2} %, W = 0.08: {large:.2} %");
     assert!(small > large + 5.0, "{small} vs {large}");
+}
+
+/// Sec. 4.4.1 (figs. 4.10-4.11) and Table 4.6: with the energy read as drawn power
+/// (regeneration dissipated, [`STUDY_REGENERATION`]), the minimum-energy placement of the
+/// 0.03 m x 0.06 m rectangle lies near the isotropic point (the origin) with `phi` near 0
+/// (or the equivalent 90 deg, the rectangle turned onto the other actuator), and the
+/// maximum near `Q- = (-0.127, -0.127, -0.127)` with `phi` near 45 deg.
+#[test]
+fn energy_extremes_near_isotropic_point_and_q_minus() {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+    assert_eq!(problem.regeneration(), STUDY_REGENERATION);
+    let search = |sense, starts, seed| {
+        place_mono(
+            &problem,
+            Objective::Energy,
+            sense,
+            starts,
+            options(400),
+            seed,
+        )
+        .unwrap()
+        .best
+        .unwrap()
+    };
+    // the placement (m) and phi (deg) of the best of `starts` searches in direction `sense`
+    let placed = |sense, starts, seed| {
+        let r = search(sense, starts, seed);
+        println!(
+            "{sense:?}: {:.4} J at {:?}",
+            r.total_energy(STUDY_REGENERATION),
+            r.placement
+        );
+        (r.placement, r.placement[3].to_degrees())
+    };
+    let (p, phi) = placed(Sense::Minimize, 3, 1);
+    assert!(p[..3].iter().all(|v| v.abs() < 0.05), "{p:?}");
+    assert!(phi.min(90.0 - phi) < 10.0, "phi = {phi}");
+    let (p, phi) = placed(Sense::Maximize, 6, 2);
+    assert!(p[..3].iter().all(|&v| v < -0.04), "{p:?}");
+    assert!((phi - 45.0).abs() < 10.0, "phi = {phi}");
+}
+
+/// Beyond the thesis: the manipulability objective. The Orthoglide is isotropic at the
+/// origin (Table 4.1), so the worst condition number along the path is smallest for a path
+/// placed around it and grows towards `Q-`; minimizing it finds the isotropic region.
+#[test]
+fn conditioning_objective_prefers_the_isotropic_point() {
+    let plain = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+    let r = plain.evaluate(&[0.0; 6]).unwrap();
+    assert!(r.min_inverse_condition.is_none());
+    assert!(
+        Objective::Conditioning
+            .value(&r, STUDY_REGENERATION)
+            .is_err()
+    );
+    let problem = plain.with_conditioning(true);
+    let kappa = |r: &pkm_pathplace::PlacementReport| {
+        Objective::Conditioning
+            .value(r, STUDY_REGENERATION)
+            .unwrap()
+    };
+    let at = |v: f64| kappa(&problem.evaluate(&[v, v, v, 0.0, 0.0, 0.0]).unwrap());
+    let (iso, mid, far) = (at(0.0), at(-0.05), at(-0.1));
+    assert!(1.0 <= iso && iso < mid && mid < far, "{iso} {mid} {far}");
+    let best = place_mono(
+        &problem,
+        Objective::Conditioning,
+        Sense::Minimize,
+        3,
+        options(300),
+        4,
+    )
+    .unwrap()
+    .best
+    .unwrap();
+    let p = best.placement;
+    println!("kappa_max {:.4} at {p:?}", kappa(&best));
+    assert!(p[..3].iter().all(|v| v.abs() < 0.03), "{p:?}");
+    assert!(kappa(&best) <= iso * (1.0 + 1e-6));
+}
+
+/// Sec. 4.4.1: "fmincon always converges to the same solution no matter the starting
+/// point". With the energy drawn and 600 evaluations per start, every start of the
+/// 0.03 m x 0.06 m minimization reaches the same energy (within 1 %) at the same `O_p`
+/// (within 5 mm); `phi` may be 0 or 90 deg, two equivalent placements.
+#[test]
+fn multi_start_minimization_agrees() {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+    let r = place_mono(
+        &problem,
+        Objective::Energy,
+        Sense::Minimize,
+        4,
+        options(600),
+        1,
+    )
+    .unwrap();
+    println!(
+        "agreeing {}/{}, spread {:?}",
+        r.n_agreeing, r.n_starts, r.spread
+    );
+    assert_eq!(r.n_agreeing, r.n_starts);
+    let best = r.best.unwrap().placement;
+    for x in &r.start_optima {
+        assert!(
+            (0..3).all(|k| (x[k] - best[k]).abs() < 5e-3),
+            "{x:?} vs {best:?}"
+        );
+    }
 }
 
 /// Issue check: the optimizer never returns an infeasible placement as optimal. At 1.5 m/s

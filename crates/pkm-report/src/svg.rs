@@ -1,5 +1,6 @@
-//! SVG plots: axes with ticks and labels, line and marker series, a legend, and scatter
-//! matrices with correlation coefficients (thesis figs. 2.8, 2.9, 2.11, 4.19 and 4.22).
+//! SVG plots: axes with ticks and labels, line and marker series, a legend, scatter
+//! matrices with correlation coefficients (thesis figs. 2.8, 2.9, 2.11, 4.19 and 4.22) and
+//! heat maps with a colour scale (figs. 4.13-4.16).
 //!
 //! Every series is written as one `<g class="series">` group, so a test (or a reader) can
 //! parse the file and count the plotted series and points.
@@ -139,6 +140,34 @@ impl Frame {
         out.push_str("</g>\n");
     }
 
+    /// The title above the frame.
+    fn title(&self, out: &mut String, title: &str) {
+        let _ = writeln!(
+            out,
+            "<text x=\"{:.1}\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">{}</text>",
+            self.left + 0.5 * self.width,
+            escape(title)
+        );
+    }
+
+    /// The axis labels: `x_label` under the frame (`height`: of the document), `y_label`
+    /// turned left of it.
+    fn labels(&self, out: &mut String, height: f64, x_label: &str, y_label: &str) {
+        let _ = writeln!(
+            out,
+            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
+            self.left + 0.5 * self.width,
+            height - 20.0,
+            escape(x_label)
+        );
+        let _ = writeln!(
+            out,
+            "<text transform=\"translate(20 {:.1}) rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
+            self.top + 0.5 * self.height,
+            escape(y_label)
+        );
+    }
+
     fn axes(&self, out: &mut String, labels: bool) {
         let _ = writeln!(
             out,
@@ -202,26 +231,9 @@ impl Plot {
             ),
         };
         let mut out = header(width, height);
-        let _ = writeln!(
-            out,
-            "<text x=\"{:.1}\" y=\"24\" font-size=\"15\" text-anchor=\"middle\">{}</text>",
-            frame.left + 0.5 * frame.width,
-            escape(&self.title)
-        );
+        frame.title(&mut out, &self.title);
         frame.axes(&mut out, true);
-        let _ = writeln!(
-            out,
-            "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
-            frame.left + 0.5 * frame.width,
-            height - 20.0,
-            escape(&self.x_label)
-        );
-        let _ = writeln!(
-            out,
-            "<text transform=\"translate(20 {:.1}) rotate(-90)\" font-size=\"13\" text-anchor=\"middle\">{}</text>",
-            frame.top + 0.5 * frame.height,
-            escape(&self.y_label)
-        );
+        frame.labels(&mut out, height, &self.x_label, &self.y_label);
         for (i, s) in self.series.iter().enumerate() {
             let colour = PALETTE[i % PALETTE.len()];
             frame.series(&mut out, s, colour, 3.0);
@@ -339,6 +351,185 @@ fn histogram(out: &mut String, frame: &Frame, values: &[f64]) {
     out.push('\n');
 }
 
+/// A heat map (thesis figs. 4.13-4.16): a grid of cells coloured by value on a blue-to-red
+/// scale with its legend; cells without a value (infeasible or unreachable placements) are
+/// grey and crossed.
+///
+/// Each cell is one `<rect class="cell">` (`class="cell infeasible"` without a value), so a
+/// test can parse the file and count them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct HeatMap {
+    /// Title above the map.
+    pub title: String,
+    /// Label of the horizontal axis.
+    pub x_label: String,
+    /// Label of the vertical axis.
+    pub y_label: String,
+    /// Label of the colour scale (the value and its unit).
+    pub value_label: String,
+    /// Cell centres along the horizontal axis, increasing.
+    pub xs: Vec<f64>,
+    /// Cell centres along the vertical axis, increasing.
+    pub ys: Vec<f64>,
+    /// `values[j][i]` at `(xs[i], ys[j])`; `None` (or a non-finite value) marks an
+    /// infeasible cell. Missing rows or columns count as infeasible.
+    pub values: Vec<Vec<Option<f64>>>,
+}
+
+/// Colour of `t` in `[0, 1]` on a blue (low) - yellow - red (high) scale.
+fn colour_scale(t: f64) -> String {
+    let t = if t.is_finite() {
+        t.clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    let stops = [
+        (49.0, 54.0, 149.0),
+        (255.0, 255.0, 191.0),
+        (165.0, 0.0, 38.0),
+    ];
+    let (a, b, u) = if t < 0.5 {
+        (stops[0], stops[1], 2.0 * t)
+    } else {
+        (stops[1], stops[2], 2.0 * t - 1.0)
+    };
+    let mix = |p: f64, q: f64| (p + (q - p) * u).round() as u8;
+    format!(
+        "#{:02x}{:02x}{:02x}",
+        mix(a.0, b.0),
+        mix(a.1, b.1),
+        mix(a.2, b.2)
+    )
+}
+
+/// Cell edges around increasing centres (midpoints, the ends mirrored; a single centre
+/// gets a unit-wide cell).
+fn cell_edges(centres: &[f64]) -> Vec<f64> {
+    match centres {
+        [] => Vec::new(),
+        [c] => vec![c - 0.5, c + 0.5],
+        _ => {
+            let n = centres.len();
+            let mut edges = Vec::with_capacity(n + 1);
+            edges.push(centres[0] - 0.5 * (centres[1] - centres[0]));
+            edges.extend(centres.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+            edges.push(centres[n - 1] + 0.5 * (centres[n - 1] - centres[n - 2]));
+            edges
+        }
+    }
+}
+
+impl HeatMap {
+    /// The value at cell `(i, j)` if it is finite.
+    fn value(&self, i: usize, j: usize) -> Option<f64> {
+        self.values
+            .get(j)
+            .and_then(|row| row.get(i))
+            .copied()
+            .flatten()
+            .filter(|v| v.is_finite())
+    }
+
+    /// The map as an SVG document of `width` x `height` pixels.
+    #[must_use]
+    pub fn to_svg(&self, width: f64, height: f64) -> String {
+        let (xe, ye) = (cell_edges(&self.xs), cell_edges(&self.ys));
+        let span = |e: &[f64]| match (e.first(), e.last()) {
+            (Some(&a), Some(&b)) if b > a => [a, b],
+            _ => [0.0, 1.0],
+        };
+        let frame = Frame {
+            left: 80.0,
+            top: 40.0,
+            width: (width - 200.0).max(10.0),
+            height: (height - 100.0).max(10.0),
+            xr: span(&xe),
+            yr: span(&ye),
+        };
+        let finite = (0..self.ys.len())
+            .flat_map(|j| (0..self.xs.len()).map(move |i| (i, j)))
+            .filter_map(|(i, j)| self.value(i, j));
+        let (lo, hi) = finite.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(v), b.max(v))
+        });
+        let scale = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
+        let mut out = header(width, height);
+        frame.title(&mut out, &self.title);
+        out.push_str("<g class=\"cells\">\n");
+        for j in 0..self.ys.len() {
+            for i in 0..self.xs.len() {
+                let (x0, y1) = frame.px([xe[i], ye[j]]);
+                let (x1, y0) = frame.px([xe[i + 1], ye[j + 1]]);
+                let (w, h) = (x1 - x0, y1 - y0);
+                match self.value(i, j) {
+                    Some(v) => {
+                        let _ = write!(
+                            out,
+                            "<rect class=\"cell\" x=\"{x0:.2}\" y=\"{y0:.2}\" width=\"{w:.2}\" height=\"{h:.2}\" fill=\"{}\"><title>{v:.6}</title></rect>",
+                            colour_scale(scale(v))
+                        );
+                    }
+                    None => {
+                        let _ = write!(
+                            out,
+                            "<rect class=\"cell infeasible\" x=\"{x0:.2}\" y=\"{y0:.2}\" width=\"{w:.2}\" height=\"{h:.2}\" fill=\"#d9d9d9\"/><path d=\"M{x0:.2},{y0:.2}L{x1:.2},{y1:.2}M{x0:.2},{y1:.2}L{x1:.2},{y0:.2}\" stroke=\"#737373\" stroke-width=\"0.5\"/>"
+                        );
+                    }
+                }
+            }
+            out.push('\n');
+        }
+        out.push_str("</g>\n");
+        frame.axes(&mut out, true);
+        frame.labels(&mut out, height, &self.x_label, &self.y_label);
+        self.legend(&mut out, &frame, [lo, hi]);
+        out.push_str("</svg>\n");
+        out
+    }
+
+    /// The colour bar right of the map, from `range[0]` (bottom) to `range[1]` (top), and the
+    /// infeasible swatch.
+    fn legend(&self, out: &mut String, frame: &Frame, range: [f64; 2]) {
+        const STEPS: usize = 32;
+        let left = frame.left + frame.width + 20.0;
+        let h = frame.height / STEPS as f64;
+        out.push_str("<g class=\"colour-scale\">");
+        for k in 0..STEPS {
+            let t = (k as f64 + 0.5) / STEPS as f64;
+            let _ = write!(
+                out,
+                "<rect x=\"{left:.1}\" y=\"{:.2}\" width=\"16\" height=\"{:.2}\" fill=\"{}\"/>",
+                frame.top + frame.height - (k + 1) as f64 * h,
+                h + 0.3,
+                colour_scale(t)
+            );
+        }
+        if range[0].is_finite() && range[1].is_finite() {
+            for (v, y) in [
+                (range[1], frame.top + 10.0),
+                (range[0], frame.top + frame.height),
+            ] {
+                let _ = write!(
+                    out,
+                    "<text x=\"{:.1}\" y=\"{y:.1}\" font-size=\"11\">{}</text>",
+                    left + 20.0,
+                    fmt_tick((v * 1e4).round() / 1e4)
+                );
+            }
+        }
+        let _ = writeln!(
+            out,
+            "<text transform=\"translate({:.1} {:.1}) rotate(-90)\" font-size=\"12\" text-anchor=\"middle\">{}</text><rect x=\"{left:.1}\" y=\"{:.1}\" width=\"16\" height=\"10\" fill=\"#d9d9d9\"/><text x=\"{:.1}\" y=\"{:.1}\" font-size=\"11\">infeasible</text></g>",
+            left + 90.0,
+            frame.top + 0.5 * frame.height,
+            escape(&self.value_label),
+            frame.top + frame.height + 20.0,
+            left + 20.0,
+            frame.top + frame.height + 29.0
+        );
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -403,5 +594,30 @@ mod tests {
     fn ticks_are_inside_the_range() {
         let t = ticks(0.13, 1.72);
         assert!(t.len() >= 3 && t.iter().all(|&v| (0.13..=1.72).contains(&v)));
+    }
+    #[test]
+    fn heat_map_has_one_cell_per_grid_point_and_marks_infeasible_ones() {
+        let map = HeatMap {
+            title: "E_t".into(),
+            x_label: "x [m]".into(),
+            y_label: "y [m]".into(),
+            value_label: "E_t [J]".into(),
+            xs: vec![-0.1, 0.0, 0.1],
+            ys: vec![0.0, 0.5],
+            values: vec![
+                vec![Some(1.0), Some(2.0), None],
+                vec![Some(f64::NAN), Some(4.0)], // a short row: the last cell is missing
+            ],
+        };
+        let svg = map.to_svg(500.0, 400.0);
+        assert_eq!(count(&svg, "<rect class=\"cell"), 6);
+        assert_eq!(count(&svg, "class=\"cell infeasible\""), 3);
+        assert_eq!(count(&svg, "<title>"), 3);
+        assert!(svg.contains("class=\"colour-scale\"") && svg.contains("E_t [J]"));
+        // the lowest value is blue, the highest red
+        assert!(svg.contains(&format!("fill=\"{}\"><title>1.000000", colour_scale(0.0))));
+        assert!(svg.contains(&format!("fill=\"{}\"><title>4.000000", colour_scale(1.0))));
+        assert_eq!(count(&svg, "<g "), count(&svg, "</g>"));
+        assert_eq!(cell_edges(&[0.0, 1.0, 3.0]), vec![-0.5, 0.5, 2.0, 4.0]);
     }
 }

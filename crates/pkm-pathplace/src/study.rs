@@ -1,0 +1,798 @@
+//! The Orthoglide 3-axis study of thesis sec. 4.4 as library code: Table 4.4 (best and worst
+//! placement energy of the rectangles `W x 2W`), Table 4.6 (the 4-objective run of (4.30) on
+//! the 0.03 m x 0.06 m rectangle at 0.66 m/s, with fig. 4.22's correlations), the energy maps
+//! of figs. 4.13-4.16, and a [`Report`] that sets our values beside the thesis' cell by cell.
+//!
+//! Budgets, seed and an optional progress observer are parameters; [`StudyBudget::QUICK`]
+//! runs in seconds, [`StudyBudget::THESIS`] uses the thesis' 4000 evaluations (Table 4.5).
+//!
+//! ```no_run
+//! use pkm_pathplace::study::{StudyBudget, StudyParams, report, run};
+//!
+//! let params = StudyParams { budget: StudyBudget::QUICK, ..StudyParams::default() };
+//! let results = run(&params, Some(&|p| eprintln!("{:?} {}/{}", p.stage, p.done, p.total)))?;
+//! report(&results)?.write_atomically(std::path::Path::new("out/chapter4"), "README.md")?;
+//! # Ok::<(), pkm_pathplace::PathPlaceError>(())
+//! ```
+
+use std::fmt::Write;
+
+use pkm_dynamics::OrthoglideDynamics;
+use pkm_moo::LocalOptions;
+use pkm_report::svg::{HeatMap, Plot, Series, Style, scatter_matrix};
+use pkm_report::{Report, markdown_table, relative_difference};
+
+use crate::error::Result;
+use crate::evaluate::{PlacementProblem, PlacementReport};
+use crate::optimize::{MonoResult, MultiResult, Objective, Sense, place_mono, place_multi, scan};
+use crate::orthoglide::{FEED_RATE, STUDY_REGENERATION, orthoglide_3axis_rectangle};
+use crate::variables::{Bound, PlacementVariables, VARIABLE_NAMES};
+
+/// Table 4.4 of the thesis: `(W, L, E_min, E_max, % gain)` (m, m, J, J, %).
+pub const TABLE_4_4: [[f64; 5]; 7] = [
+    [0.02, 0.04, 15.26, 44.46, 65.68],
+    [0.03, 0.06, 22.88, 61.35, 62.71],
+    [0.04, 0.08, 30.41, 76.31, 60.15],
+    [0.05, 0.10, 38.55, 89.80, 57.07],
+    [0.06, 0.12, 46.83, 102.11, 54.13],
+    [0.07, 0.14, 56.82, 113.46, 49.92],
+    [0.08, 0.16, 65.94, 121.17, 46.89],
+];
+
+/// One objective's row pair of Table 4.6: the placements `(x, y, z in m, phi in deg)` and
+/// values at the maximum and the minimum, and the thesis' `%Delta`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ThesisExtremes {
+    /// The objective.
+    pub objective: Objective,
+    /// Placement and value at the maximum.
+    pub max: ([f64; 4], f64),
+    /// Placement and value at the minimum.
+    pub min: ([f64; 4], f64),
+    /// `%Delta` as printed.
+    pub percent_variation: f64,
+}
+
+/// Table 4.6 of the thesis (0.03 m x 0.06 m at 0.66 m/s, Pareto set of 4000 evaluations).
+pub const TABLE_4_6: [ThesisExtremes; 4] = [
+    ThesisExtremes {
+        objective: Objective::Energy,
+        max: ([-0.0276, -0.0348, -0.0789, 37.2], 56.49),
+        min: ([0.0141, -0.0044, 0.0097, 1.44], 22.94),
+        percent_variation: 59.38,
+    },
+    ThesisExtremes {
+        objective: Objective::ShakingVariation,
+        max: ([-0.0204, -0.0693, -0.0019, 0.63], 2.445),
+        min: ([0.0009, -0.0011, -0.0164, 45.0], 0.034),
+        percent_variation: 98.60,
+    },
+    ThesisExtremes {
+        objective: Objective::ShakingMax,
+        max: ([0.0389, -0.0801, -0.1114, 40.1], 2.620),
+        min: ([0.0009, -0.0011, -0.0164, 45.0], 2.164),
+        percent_variation: 17.39,
+    },
+    ThesisExtremes {
+        objective: Objective::MaxTorque,
+        max: ([0.0381, -0.0056, 0.0714, 24.0], 1.135),
+        min: ([0.0053, 0.0069, -0.1166, 42.0], 0.849),
+        percent_variation: 25.24,
+    },
+];
+
+/// Computing budgets of the study.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StudyBudget {
+    /// Starts of each multi-start local search (Table 4.4).
+    pub starts: usize,
+    /// Evaluations of each local search.
+    pub evaluations_per_start: usize,
+    /// NSGA-III population (Table 4.6).
+    pub population: usize,
+    /// NSGA-III generations: `population x generations` evaluations.
+    pub generations: usize,
+    /// Grid points along each axis of the energy maps (>= 1).
+    pub map_resolution: usize,
+}
+
+impl StudyBudget {
+    /// Small budgets: the whole study in seconds (smoke runs and tests).
+    pub const QUICK: Self = Self {
+        starts: 3,
+        evaluations_per_start: 150,
+        population: 56,
+        generations: 6,
+        map_resolution: 9,
+    };
+
+    /// The thesis' budgets where it gives them: 4000 evaluations of the 4-objective run
+    /// (Table 4.5: 40 x 100; here 56 x 72 = 4032 with the 56 Das-Dennis directions); 8
+    /// starts of 600 evaluations per local search and 41-point maps are our choice.
+    pub const THESIS: Self = Self {
+        starts: 8,
+        evaluations_per_start: 600,
+        population: 56,
+        generations: 72,
+        map_resolution: 41,
+    };
+}
+
+/// Parameters of the study.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudyParams {
+    /// Budgets.
+    pub budget: StudyBudget,
+    /// Seed of every random choice (the runs are reproducible).
+    pub seed: u64,
+    /// Rectangle widths `W` (m) of Table 4.4 (`L = 2W`).
+    pub widths: Vec<f64>,
+}
+
+impl Default for StudyParams {
+    /// The thesis' budgets, seed 1, the widths 0.02..0.08 m of Table 4.4.
+    fn default() -> Self {
+        Self {
+            budget: StudyBudget::THESIS,
+            seed: 1,
+            widths: TABLE_4_4.iter().map(|r| r[0]).collect(),
+        }
+    }
+}
+
+/// The part of the study a [`Progress`] report is about.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    /// Table 4.4: one step per rectangle.
+    Table44,
+    /// Table 4.6: the 4-objective run (one step).
+    Table46,
+    /// The energy maps: one step per map.
+    Maps,
+}
+
+/// A progress report: `done` of `total` steps of `stage` are finished.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Progress {
+    /// The stage.
+    pub stage: Stage,
+    /// Steps done.
+    pub done: usize,
+    /// Steps of the stage.
+    pub total: usize,
+}
+
+/// A progress observer (called from the calling thread, between steps).
+pub type Observer<'a> = Option<&'a dyn Fn(Progress)>;
+
+/// One row of Table 4.4: the best and worst placement of the rectangle `width x length`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Table44Row {
+    /// `W` (m).
+    pub width: f64,
+    /// `L = 2W` (m).
+    pub length: f64,
+    /// Multi-start minimization of the energy.
+    pub best: MonoResult,
+    /// Multi-start maximization of the energy.
+    pub worst: MonoResult,
+    /// `E_min` and `E_max` (J) under the problem's regeneration mode, when both searches
+    /// found a feasible placement.
+    pub energies: Option<(f64, f64)>,
+}
+
+impl Table44Row {
+    /// `% gain = (E_max - E_min) / E_max x 100` of Table 4.4.
+    #[must_use]
+    pub fn gain(&self) -> Option<f64> {
+        self.energies.map(|(lo, hi)| 100.0 * (hi - lo) / hi)
+    }
+}
+
+/// An energy map: `E_t` (J) over two placement variables, the others fixed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnergyMap {
+    /// File stem, e.g. `fig_4_14`.
+    pub name: String,
+    /// Title (which figure, which fixed values).
+    pub title: String,
+    /// Indices (into [`VARIABLE_NAMES`]) of the horizontal and vertical variables.
+    pub axes: [usize; 2],
+    /// Grid values of the horizontal variable (m or rad).
+    pub xs: Vec<f64>,
+    /// Grid values of the vertical variable (m or rad).
+    pub ys: Vec<f64>,
+    /// `energy[j][i]` (J) at `(xs[i], ys[j])`; `None` where the placement is infeasible or
+    /// out of reach.
+    pub energy: Vec<Vec<Option<f64>>>,
+}
+
+/// Everything the study computes.
+#[derive(Clone, Debug, PartialEq)]
+pub struct StudyResults {
+    /// The parameters used.
+    pub params: StudyParams,
+    /// Table 4.4, one row per width.
+    pub table_4_4: Vec<Table44Row>,
+    /// The 4-objective run of Table 4.6.
+    pub table_4_6: MultiResult,
+    /// Our model evaluated at each placement of Table 4.6 (`[max, min]` per objective, in
+    /// the order of [`TABLE_4_6`]).
+    pub at_thesis_placements: Vec<[PlacementReport; 2]>,
+    /// The energy maps of figs. 4.13-4.16 (0.03 m x 0.06 m).
+    pub maps: Vec<EnergyMap>,
+}
+
+fn notify(observer: Observer<'_>, stage: Stage, done: usize, total: usize) {
+    if let Some(f) = observer {
+        f(Progress { stage, done, total });
+    }
+}
+
+/// Table 4.4: for each width `W`, the multi-start minimization and maximization of the
+/// energy of the rectangle `W x 2W` at 0.66 m/s with the cutting forces of sec. 4.3.2.
+///
+/// # Errors
+/// Those of [`place_mono`] and the problem set-up.
+pub fn table_4_4(
+    widths: &[f64],
+    budget: &StudyBudget,
+    seed: u64,
+    observer: Observer<'_>,
+) -> Result<Vec<Table44Row>> {
+    let options = LocalOptions {
+        max_evaluations: budget.evaluations_per_start,
+        ..LocalOptions::default()
+    };
+    let mut rows = Vec::with_capacity(widths.len());
+    notify(observer, Stage::Table44, 0, widths.len());
+    for (k, &width) in widths.iter().enumerate() {
+        let problem = orthoglide_3axis_rectangle(width, 2.0 * width, FEED_RATE)?;
+        let mode = problem.regeneration();
+        let mono = |sense, offset| {
+            place_mono(
+                &problem,
+                Objective::Energy,
+                sense,
+                budget.starts,
+                options,
+                seed.wrapping_add(offset),
+            )
+        };
+        let best = mono(Sense::Minimize, 2 * k as u64)?;
+        let worst = mono(Sense::Maximize, 2 * k as u64 + 1)?;
+        let energies = match (&best.best, &worst.best) {
+            (Some(b), Some(w)) => Some((b.total_energy(mode), w.total_energy(mode))),
+            _ => None,
+        };
+        rows.push(Table44Row {
+            width,
+            length: 2.0 * width,
+            best,
+            worst,
+            energies,
+        });
+        notify(observer, Stage::Table44, k + 1, widths.len());
+    }
+    Ok(rows)
+}
+
+/// The placement `(x, y, z in m, phi in deg)` of the thesis as our six values.
+fn thesis_placement(p: &[f64; 4]) -> [f64; 6] {
+    [p[0], p[1], p[2], p[3].to_radians(), 0.0, 0.0]
+}
+
+/// Table 4.6: the 4-objective run (4.30) on the 0.03 m x 0.06 m rectangle at 0.66 m/s, and
+/// our model at the thesis' placements.
+///
+/// # Errors
+/// Those of [`place_multi`] and of the evaluation (a thesis placement out of reach).
+pub fn table_4_6(
+    budget: &StudyBudget,
+    seed: u64,
+) -> Result<(MultiResult, Vec<[PlacementReport; 2]>)> {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let multi = place_multi(
+        &problem,
+        budget.population,
+        budget.population.saturating_mul(budget.generations),
+        seed,
+    )?;
+    let at = TABLE_4_6
+        .iter()
+        .map(|t| {
+            Ok([
+                problem.evaluate(&thesis_placement(&t.max.0))?,
+                problem.evaluate(&thesis_placement(&t.min.0))?,
+            ])
+        })
+        .collect::<Result<Vec<_>>>()?;
+    Ok((multi, at))
+}
+
+/// The maps of figs. 4.13-4.16 for the 0.03 m x 0.06 m rectangle at 0.66 m/s, on
+/// `resolution x resolution` grids over the placement bounds: `(x, z)` at `y = 0, phi = 0`
+/// (fig. 4.13), `(x, y)` at `z = 0, phi = 0` (fig. 4.14) and at `phi = 45 deg` (fig. 4.15),
+/// `(x, phi)` at `y = z = 0` (fig. 4.16).
+///
+/// # Errors
+/// [`crate::PathPlaceError::InvalidParameter`] for a zero resolution; set-up errors.
+pub fn energy_maps(resolution: usize, observer: Observer<'_>) -> Result<Vec<EnergyMap>> {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let specs: [(&str, &str, [usize; 2], [f64; 6]); 4] = [
+        (
+            "fig_4_13",
+            "Fig. 4.13: E_t over (x, z), y = 0, phi = 0",
+            [0, 2],
+            [0.0; 6],
+        ),
+        (
+            "fig_4_14",
+            "Fig. 4.14: E_t over (x, y), z = 0, phi = 0",
+            [0, 1],
+            [0.0; 6],
+        ),
+        (
+            "fig_4_15",
+            "Fig. 4.15: E_t over (x, y), z = 0, phi = 45 deg",
+            [0, 1],
+            [0.0, 0.0, 0.0, std::f64::consts::FRAC_PI_4, 0.0, 0.0],
+        ),
+        (
+            "fig_4_16",
+            "Fig. 4.16: E_t over (x, phi), y = z = 0",
+            [0, 3],
+            [0.0; 6],
+        ),
+    ];
+    notify(observer, Stage::Maps, 0, specs.len());
+    let mut maps = Vec::with_capacity(specs.len());
+    for (k, (name, title, axes, base)) in specs.into_iter().enumerate() {
+        maps.push(energy_map(&problem, name, title, axes, base, resolution)?);
+        notify(observer, Stage::Maps, k + 1, specs.len());
+    }
+    Ok(maps)
+}
+
+/// One map: the variables `axes` free within the problem's bounds, the others fixed at
+/// `base`.
+fn energy_map(
+    problem: &PlacementProblem<OrthoglideDynamics>,
+    name: &str,
+    title: &str,
+    axes: [usize; 2],
+    base: [f64; 6],
+    resolution: usize,
+) -> Result<EnergyMap> {
+    let bounds = problem.variables().bounds();
+    let mut map_bounds = base.map(Bound::Fixed);
+    for a in axes {
+        map_bounds[a] = bounds[a];
+    }
+    let problem = problem
+        .clone()
+        .with_variables(PlacementVariables::new(map_bounds)?);
+    let grid = scan(&problem, &[resolution, resolution])?;
+    let mode = problem.regeneration();
+    // the first axis varies slowest: grid[i * resolution + j] is (xs[i], ys[j])
+    let xs: Vec<f64> = grid.iter().step_by(resolution).map(|(x, _)| x[0]).collect();
+    let ys: Vec<f64> = grid.iter().take(resolution).map(|(x, _)| x[1]).collect();
+    let energy = (0..ys.len())
+        .map(|j| {
+            (0..xs.len())
+                .map(|i| match &grid[i * resolution + j].1 {
+                    Ok(r) if r.is_feasible() => Some(r.total_energy(mode)),
+                    _ => None,
+                })
+                .collect()
+        })
+        .collect();
+    Ok(EnergyMap {
+        name: name.to_owned(),
+        title: title.to_owned(),
+        axes,
+        xs,
+        ys,
+        energy,
+    })
+}
+
+/// The whole study: Table 4.4, Table 4.6 and the maps.
+///
+/// # Errors
+/// Those of [`table_4_4`], [`table_4_6`] and [`energy_maps`].
+pub fn run(params: &StudyParams, observer: Observer<'_>) -> Result<StudyResults> {
+    let table_4_4 = table_4_4(&params.widths, &params.budget, params.seed, observer)?;
+    notify(observer, Stage::Table46, 0, 1);
+    let (table_4_6, at_thesis_placements) = table_4_6(&params.budget, params.seed)?;
+    notify(observer, Stage::Table46, 1, 1);
+    let maps = energy_maps(params.budget.map_resolution, observer)?;
+    Ok(StudyResults {
+        params: params.clone(),
+        table_4_4,
+        table_4_6,
+        at_thesis_placements,
+        maps,
+    })
+}
+
+/// `v` with `digits` decimals, or `-`.
+fn cell(v: Option<f64>, digits: usize) -> String {
+    v.map_or_else(|| "-".to_owned(), |v| format!("{v:.digits$}"))
+}
+
+/// `(x, y, z, phi)` (m, m, m, deg) of a placement.
+fn placement_text(p: &[f64; 6]) -> String {
+    format!(
+        "({:.4}, {:.4}, {:.4}, {:.1})",
+        p[0],
+        p[1],
+        p[2],
+        p[3].to_degrees()
+    )
+}
+
+/// Unit and name of an objective.
+fn objective_label(o: Objective) -> &'static str {
+    match o {
+        Objective::Energy => "E_t [J]",
+        Objective::ShakingVariation => "I_df [N]",
+        Objective::ShakingMax => "I_f [N]",
+        Objective::MaxTorque => "tau_max [N m]",
+        Objective::Conditioning => "kappa_max [-]",
+    }
+}
+
+/// The study's report: Markdown with Tables 4.4 and 4.6 (ours beside the thesis, cell by
+/// cell, with relative differences) and the files `table_4_4.csv`, `pareto_front.csv`,
+/// `fig_4_13.svg` .. `fig_4_16.svg` (with their CSV grids), `fig_4_19_*.svg` (Pareto
+/// projections) and `fig_4_22.svg` (scatter matrix with correlations).
+///
+/// # Errors
+/// [`crate::PathPlaceError::Report`] for a file-name clash (a build defect).
+pub fn report(results: &StudyResults) -> Result<Report> {
+    let mut r = Report::new();
+    let md = &mut r.markdown;
+    let b = &results.params.budget;
+    let _ = writeln!(
+        md,
+        "## Chapter 4: path placement on the Orthoglide 3-axis\n\nBudgets: {} starts x {} \
+         evaluations per local search, NSGA-III {} x {} generations, {}-point maps; seed {}. \
+         Motor electric constants are ASSUMED (pkm-motors catalogue): absolute energies are \
+         illustrative, compare rankings and ratios.\n",
+        b.starts,
+        b.evaluations_per_start,
+        b.population,
+        b.generations,
+        b.map_resolution,
+        results.params.seed
+    );
+    let _ = writeln!(
+        md,
+        "### Table 4.4: best and worst placement energy (0.66 m/s)\n"
+    );
+    let rows: Vec<Vec<String>> = results
+        .table_4_4
+        .iter()
+        .map(|row| {
+            let thesis = TABLE_4_4.iter().find(|t| (t[0] - row.width).abs() < 1e-9);
+            let pair = |ours: Option<f64>, k: usize| -> [String; 3] {
+                let t = thesis.map(|t| t[k]);
+                [
+                    cell(t, 2),
+                    cell(ours, 2),
+                    match (ours, t) {
+                        (Some(o), Some(t)) => relative_difference(o, t),
+                        _ => "-".to_owned(),
+                    },
+                ]
+            };
+            let mut cells = vec![format!("{:.2}", row.width), format!("{:.2}", row.length)];
+            cells.extend(pair(row.energies.map(|e| e.0), 2));
+            cells.extend(pair(row.energies.map(|e| e.1), 3));
+            cells.extend(pair(row.gain(), 4));
+            cells.push(format!(
+                "{}/{} ({})",
+                row.best.n_agreeing,
+                row.best.n_starts,
+                cell(row.best.spread, 3)
+            ));
+            cells.push(
+                row.best
+                    .best
+                    .as_ref()
+                    .map_or_else(|| "-".to_owned(), |p| placement_text(&p.placement)),
+            );
+            cells
+        })
+        .collect();
+    md.push_str(&markdown_table(
+        &[
+            "W [m]",
+            "L [m]",
+            "E_min thesis",
+            "E_min ours",
+            "diff",
+            "E_max thesis",
+            "E_max ours",
+            "diff",
+            "gain thesis [%]",
+            "gain ours [%]",
+            "diff",
+            "starts agreeing (spread)",
+            "best placement (x, y, z, phi deg)",
+        ],
+        &rows,
+    ));
+    let _ = writeln!(
+        md,
+        "\n### Table 4.6: extremes over the Pareto set (0.03 m x 0.06 m)\n"
+    );
+    let multi = &results.table_4_6;
+    let mode = STUDY_REGENERATION;
+    let mut rows = Vec::new();
+    for (k, t) in TABLE_4_6.iter().enumerate() {
+        let ours = multi.table.iter().find(|e| e.objective == t.objective);
+        let at = results.at_thesis_placements.get(k);
+        for (side, name, (tp, tv)) in [(0, "max", t.max), (1, "min", t.min)] {
+            let ours = ours.map(|e| if side == 0 { e.max } else { e.min });
+            let (op, ov) = (ours.map(|o| o.0), ours.map(|o| o.1));
+            let at_value = at.map(|a| a[side].objectives(mode)[t.objective.index()]);
+            rows.push(vec![
+                format!("{} {name}", objective_label(t.objective)),
+                format!("({:.4}, {:.4}, {:.4}, {:.2})", tp[0], tp[1], tp[2], tp[3]),
+                format!("{tv}"),
+                op.map_or_else(|| "-".to_owned(), |p| placement_text(&p)),
+                cell(ov, 4),
+                ov.map_or_else(|| "-".to_owned(), |o| relative_difference(o, tv)),
+                cell(at_value, 4),
+                at_value.map_or_else(|| "-".to_owned(), |o| relative_difference(o, tv)),
+            ]);
+        }
+        rows.push(vec![
+            format!("{} %Delta", objective_label(t.objective)),
+            String::new(),
+            format!("{}", t.percent_variation),
+            String::new(),
+            cell(ours.map(|e| e.percent_variation()), 2),
+            String::new(),
+            cell(
+                at.map(|a| {
+                    let o = |i: usize| a[i].objectives(mode)[t.objective.index()];
+                    100.0 * (o(0) - o(1)) / o(0)
+                }),
+                2,
+            ),
+            String::new(),
+        ]);
+    }
+    md.push_str(&markdown_table(
+        &[
+            "objective",
+            "thesis placement (x, y, z, phi deg)",
+            "thesis",
+            "our placement",
+            "ours",
+            "diff",
+            "ours at thesis placement",
+            "diff",
+        ],
+        &rows,
+    ));
+    let _ = writeln!(
+        md,
+        "\n{} evaluations ({} failed), {} Pareto placements.\n",
+        multi.n_evaluations,
+        multi.n_failed,
+        multi.front.len()
+    );
+    figures(results, &mut r)?;
+    Ok(r)
+}
+
+/// Names of the columns of the front: objectives, then the free variables.
+const FRONT_COLUMNS: [&str; 8] = [
+    "E_t", "I_df", "I_f", "tau_max", "x_Op", "y_Op", "z_Op", "phi",
+];
+
+/// The figure and data files of the report, linked from its Markdown.
+fn figures(results: &StudyResults, r: &mut Report) -> Result<()> {
+    let mode = STUDY_REGENERATION;
+    // Table 4.4 as CSV
+    let mut csv = String::from("width,length,e_min,e_max,gain,n_agreeing,n_starts,spread\n");
+    for row in &results.table_4_4 {
+        let (lo, hi) = row.energies.unzip();
+        let _ = writeln!(
+            csv,
+            "{},{},{},{},{},{},{},{}",
+            row.width,
+            row.length,
+            cell(lo, 6),
+            cell(hi, 6),
+            cell(row.gain(), 4),
+            row.best.n_agreeing,
+            row.best.n_starts,
+            cell(row.best.spread, 6)
+        );
+    }
+    r.add_file("table_4_4.csv", csv)?;
+    // the Pareto front
+    let front = &results.table_4_6.front;
+    let columns: Vec<Vec<f64>> = (0..FRONT_COLUMNS.len())
+        .map(|c| {
+            front
+                .iter()
+                .map(|p| {
+                    if c < 4 {
+                        p.objectives(mode)[c]
+                    } else if c == 7 {
+                        p.placement[3].to_degrees()
+                    } else {
+                        p.placement[c - 4]
+                    }
+                })
+                .collect()
+        })
+        .collect();
+    let mut csv = FRONT_COLUMNS.join(",");
+    csv.push('\n');
+    for k in 0..front.len() {
+        let row: Vec<String> = columns.iter().map(|c| format!("{}", c[k])).collect();
+        csv.push_str(&row.join(","));
+        csv.push('\n');
+    }
+    r.add_file("pareto_front.csv", csv)?;
+    let mut md = String::from("### Figures\n\n");
+    for (i, j) in [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)] {
+        let name = format!("fig_4_19_{}_{}.svg", FRONT_COLUMNS[i], FRONT_COLUMNS[j]);
+        let plot = Plot {
+            title: format!(
+                "Fig. 4.19: Pareto set, {} vs {}",
+                FRONT_COLUMNS[j], FRONT_COLUMNS[i]
+            ),
+            x_label: objective_label(Objective::ALL[i]).to_owned(),
+            y_label: objective_label(Objective::ALL[j]).to_owned(),
+            series: vec![Series {
+                name: "Pareto set".to_owned(),
+                points: columns[i]
+                    .iter()
+                    .zip(&columns[j])
+                    .map(|(&x, &y)| [x, y])
+                    .collect(),
+                style: Style::Markers,
+            }],
+        };
+        let _ = writeln!(md, "![{name}]({name})");
+        r.add_file(name, plot.to_svg(640.0, 480.0))?;
+    }
+    if results.table_4_6.correlation.len() == FRONT_COLUMNS.len() {
+        r.add_file(
+            "fig_4_22.svg",
+            scatter_matrix(
+                &FRONT_COLUMNS,
+                &columns,
+                &results.table_4_6.correlation,
+                110.0,
+            ),
+        )?;
+        md.push_str("![fig_4_22.svg](fig_4_22.svg)\n");
+    }
+    for map in &results.maps {
+        let label = |a: usize| {
+            if a == 3 {
+                "phi [deg]".to_owned()
+            } else {
+                format!("{} [m]", VARIABLE_NAMES[a])
+            }
+        };
+        let shown = |a: usize, v: &[f64]| -> Vec<f64> {
+            if a == 3 {
+                v.iter().map(|x| x.to_degrees()).collect()
+            } else {
+                v.to_vec()
+            }
+        };
+        let heat = HeatMap {
+            title: map.title.clone(),
+            x_label: label(map.axes[0]),
+            y_label: label(map.axes[1]),
+            value_label: "E_t [J]".to_owned(),
+            xs: shown(map.axes[0], &map.xs),
+            ys: shown(map.axes[1], &map.ys),
+            values: map.energy.clone(),
+        };
+        let mut csv = format!(
+            "{},{},energy\n",
+            VARIABLE_NAMES[map.axes[0]], VARIABLE_NAMES[map.axes[1]]
+        );
+        for (j, row) in map.energy.iter().enumerate() {
+            for (i, e) in row.iter().enumerate() {
+                let _ = writeln!(csv, "{},{},{}", map.xs[i], map.ys[j], cell(*e, 6));
+            }
+        }
+        r.add_file(format!("{}.csv", map.name), csv)?;
+        r.add_file(format!("{}.svg", map.name), heat.to_svg(640.0, 520.0))?;
+        let _ = writeln!(md, "![{0}]({0}.svg)", map.name);
+    }
+    r.markdown.push_str(&md);
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A tiny run: the report has every table row and figure, each SVG holds its data.
+    #[test]
+    fn quick_study_reports_every_cell_and_figure() {
+        let budget = StudyBudget {
+            starts: 2,
+            evaluations_per_start: 30,
+            population: 20,
+            generations: 3,
+            map_resolution: 3,
+        };
+        let params = StudyParams {
+            budget,
+            seed: 3,
+            widths: vec![0.02, 0.05],
+        };
+        let calls = std::sync::Mutex::new(Vec::new());
+        let observer = |p: Progress| calls.lock().unwrap().push(p);
+        let results = run(&params, Some(&observer)).unwrap();
+        let calls = calls.into_inner().unwrap();
+        assert!(calls.contains(&Progress {
+            stage: Stage::Table44,
+            done: 2,
+            total: 2
+        }));
+        assert!(calls.contains(&Progress {
+            stage: Stage::Maps,
+            done: 4,
+            total: 4
+        }));
+        assert_eq!(results.table_4_4.len(), 2);
+        assert_eq!(results.at_thesis_placements.len(), 4);
+        for map in &results.maps {
+            assert_eq!((map.xs.len(), map.ys.len(), map.energy.len()), (3, 3, 3));
+        }
+        // fig. 4.14 at its centre is the placement (-0.027, -0.027, 0, 0), same as evaluated
+        let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+        let centre = problem
+            .evaluate(&[
+                results.maps[1].xs[1],
+                results.maps[1].ys[1],
+                0.0,
+                0.0,
+                0.0,
+                0.0,
+            ])
+            .unwrap();
+        assert_eq!(
+            results.maps[1].energy[1][1],
+            Some(centre.total_energy(STUDY_REGENERATION))
+        );
+        let report = report(&results).unwrap();
+        let md = &report.markdown;
+        assert!(md.contains("| 0.02 | 0.04 | 15.26 |") && md.contains("| 0.05 | 0.10 | 38.55 |"));
+        assert!(md.contains("I_df [N] min") && md.contains("59.38"));
+        let file = |name: &str| {
+            report
+                .files
+                .iter()
+                .find(|f| f.name == name)
+                .map(|f| f.contents.as_str())
+                .unwrap_or_else(|| panic!("{name} missing"))
+        };
+        assert_eq!(
+            file("fig_4_14.svg").matches("<rect class=\"cell").count(),
+            9
+        );
+        assert_eq!(file("table_4_4.csv").lines().count(), 3);
+        let front = results.table_4_6.front.len();
+        assert_eq!(file("pareto_front.csv").lines().count(), front + 1);
+        let pareto = file("fig_4_19_E_t_I_df.svg");
+        assert_eq!(pareto.matches("<circle").count(), front);
+        assert!(md.contains("(fig_4_16.svg)"));
+    }
+}
