@@ -12,6 +12,8 @@
 //!   parameters the thesis leaves open as explicit parameters ([`Prr3StudyParams`]).
 //! * [`collision`]: leg interference with parry3d (bars, platform links and sliders as
 //!   capsules), optional in the 3-PRR study.
+//! * [`study`]: the whole chapter-2 study in one call ([`study::run_prr3_study`]) and its
+//!   report ([`study::prr3_report`]: Markdown, figs. 2.8, 2.9, 2.11, CSV, JSON).
 //! * [`export`]: CSV and JSON of design records; [`svg`] (from the `pkm-report` crate): a small SVG plot writer (line and
 //!   scatter plots, scatter matrices with correlation coefficients) for figs. 2.8-2.11.
 //!
@@ -44,12 +46,13 @@ pub mod collision;
 pub mod error;
 pub mod export;
 pub mod prr3;
+pub mod study;
 pub mod synthesis;
 
-/// The SVG plot writer (re-exported from `pkm-report`).
-pub use pkm_report::svg;
 pub use collision::{CollisionSettings, SliderShape};
 pub use error::{DesignError, Result};
+/// The SVG plot writer (re-exported from `pkm-report`).
+pub use pkm_report::svg;
 pub use prr3::{
     HomePosture, Infeasibility, PoseFailure, Prr3Bounds, Prr3Evaluation, Prr3Models, Prr3Objective,
     Prr3Study, Prr3StudyParams, WorkingModeChoice,

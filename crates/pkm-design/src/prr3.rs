@@ -4,7 +4,7 @@ use pkm_dynamics::{Prr3Dynamics, Prr3Masses};
 use pkm_kinematics::na::{Vector2, Vector3};
 use pkm_kinematics::{
     Mechanism, OrientationRange, Prr3, RegularShape, RegularWorkspaceSearch, WorkingMode,
-    inverse_condition_number, regular_workspace,
+    inverse_condition_number,
 };
 use pkm_moo::Variable;
 use pkm_stiffness::{
@@ -74,14 +74,32 @@ pub enum HomePosture {
         /// Grid step of the orientation search (rad).
         step: f64,
     },
+    /// The centre `(x, y)` (m) and the orientation `phi_c` that maximizes the regular
+    /// workspace radius `R_w` under every pose-wise constraint (g2-g6, and interference if
+    /// checked): a grid of `step` (rad) over a full turn, then three halvings of the step
+    /// around the best orientation (the default: `O`, 5 deg, i.e. a final resolution of
+    /// 0.625 deg). Ties keep the first orientation found.
+    ///
+    /// The candidates are compared as a race: once a record `K` (shells passed) is held, a
+    /// challenger is first tested on the poses that eliminated earlier challengers and on
+    /// shell `K + 1`, and is dropped at its first failing pose, so a losing orientation
+    /// usually costs a few pose checks instead of a full workspace search.
+    MaxRegularWorkspace {
+        /// `x_c` (m).
+        x: f64,
+        /// `y_c` (m).
+        y: f64,
+        /// Grid step of the orientation search (rad).
+        step: f64,
+    },
 }
 
 impl Default for HomePosture {
     fn default() -> Self {
-        Self::BestConditioned {
+        Self::MaxRegularWorkspace {
             x: 0.0,
             y: 0.0,
-            step: 0.5f64.to_radians(),
+            step: 5f64.to_radians(),
         }
     }
 }
@@ -99,7 +117,21 @@ pub enum Prr3Objective {
     GlobalConditioning,
     /// Worst in-plane stiffness `k_xy^min` (N/m) over the regular workspace, maximized.
     WorstStiffness,
+    /// Lowest first natural frequency `f_n1` (Hz), eqs. (2.9)-(2.11), over the poses of the
+    /// regular workspace, maximized: the in-plane stiffness `K` (2.37) restricted to
+    /// `(x, y, phi_z)` against the operational mass matrix `M_x = J^T M_q J` (2.29) of
+    /// `pkm_dynamics::Prr3Dynamics` (sliders, bars, platform).
+    FirstNaturalFrequency,
+    /// Peak static actuator force (N) over the poses of the regular workspace under the
+    /// wrench of sec. 2.5.3.3 ([`THESIS_WRENCH`]: an in-plane force of 100 N in any
+    /// direction and a moment of 100 N m about `z`, either sign), minimized:
+    /// `tau = (A^-1 B)^T w` by virtual work (`tau . qdot = w . xdot`), and for leg `i`
+    /// `max_w |tau_i| = F |j_i,xy| + T |j_i,phi|` with `j_i` the `i`-th column of `A^-1 B`.
+    PeakActuatorForce,
 }
+
+/// The wrench of sec. 2.5.3.3: in-plane force magnitude `F_xy` (N) and moment `tau_z` (N m).
+pub const THESIS_WRENCH: [f64; 2] = [100.0, 100.0];
 
 impl Prr3Objective {
     fn spec(self) -> ObjectiveSpec {
@@ -108,6 +140,8 @@ impl Prr3Objective {
             Self::WorkspaceRadius => ("R_w", "m", Sense::Maximize),
             Self::GlobalConditioning => ("GCI", "-", Sense::Maximize),
             Self::WorstStiffness => ("k_xy_min", "N/m", Sense::Maximize),
+            Self::FirstNaturalFrequency => ("f_n1", "Hz", Sense::Maximize),
+            Self::PeakActuatorForce => ("tau_max", "N", Sense::Minimize),
         };
         ObjectiveSpec { name, unit, sense }
     }
@@ -150,7 +184,7 @@ pub struct Prr3StudyParams {
 impl Default for Prr3StudyParams {
     /// The thesis' problem (2.55) with the gaps filled as documented in `docs/validation`:
     /// `m_s = 0.34 kg`, rigid actuators, steel with `nu = 0.3`, `k_phi_z >= 100/(pi/180)`,
-    /// working mode 0, centre `O` with the best-conditioned orientation, 5 orientation
+    /// working mode 0, centre `O` with the `R_w`-maximizing orientation, 5 orientation
     /// samples over 20 deg, step `R/50`, no interference check, objectives `(m_t, R_w)`.
     fn default() -> Self {
         Self {
@@ -306,6 +340,10 @@ pub struct Prr3Evaluation {
     pub global_conditioning: Option<f64>,
     /// Worst `k_xy^min` (N/m) over the regular workspace (if that objective is selected).
     pub worst_stiffness: Option<f64>,
+    /// Lowest first natural frequency (Hz) over the regular workspace (if selected).
+    pub first_frequency: Option<f64>,
+    /// Peak static actuator force (N) over the regular workspace (if selected).
+    pub peak_actuator_force: Option<f64>,
     /// The constraint that bounds the workspace: the first failing pose beyond `R_w`.
     pub limited_by: Option<PoseFailure>,
     /// Why the design is infeasible, if it is.
@@ -346,6 +384,120 @@ struct PoseValues {
     q: Vector3<f64>,
     inverse_condition: f64,
     stiffness: PlanarStiffness,
+}
+
+/// A pose relative to a home posture: integer lattice offsets in the disc plane and an
+/// orientation offset (rad).
+type Probe = ([i64; 2], f64);
+
+/// Number of eliminating poses a race remembers.
+const MAX_KILLERS: usize = 16;
+
+/// The coarse lattice of a design: step `h = relative_step R` (m), shells up to `R`, and the
+/// orientation offsets over `Delta phi` (coarse, and twice as fine).
+struct Lattice {
+    step: f64,
+    max_shell: i64,
+    coarse: Vec<f64>,
+    fine: Vec<f64>,
+}
+
+/// Coarsening of the lattice for the pre-race of [`HomePosture::MaxRegularWorkspace`].
+const PRE_RACE_FACTOR: i64 = 4;
+
+impl Lattice {
+    /// The lattice `factor` times coarser, with the coarse orientations at the centre too.
+    fn coarsened(&self, factor: i64) -> Self {
+        Self {
+            step: self.step * factor as f64,
+            max_shell: self.max_shell / factor,
+            coarse: self.coarse.clone(),
+            fine: self.coarse.clone(),
+        }
+    }
+}
+
+/// A regular workspace about a home posture.
+struct Found {
+    home: Vector3<f64>,
+    /// Shells that hold (`R_w = shells h`); `None` when the centre fails.
+    shells: Option<i64>,
+    /// The failure that stopped the growth (or the shrink).
+    failure: Option<PoseFailure>,
+}
+
+/// State of a home-orientation race.
+#[derive(Default)]
+struct Race {
+    best: Option<Found>,
+    killers: Vec<Probe>,
+    centre_failure: Option<PoseFailure>,
+}
+
+/// Lattice points of the disc shell `k`: `k - 1 < |g| <= k` (shell 0 is the centre), the same
+/// shells as `pkm_kinematics::regular_workspace` with a disc.
+fn disc_shell(k: i64) -> Vec<[i64; 2]> {
+    if k == 0 {
+        return vec![[0, 0]];
+    }
+    let isqrt = |n: i64| {
+        let mut r = (n as f64).sqrt() as i64;
+        while r * r > n {
+            r -= 1;
+        }
+        while (r + 1) * (r + 1) <= n {
+            r += 1;
+        }
+        r
+    };
+    let mut out = Vec::new();
+    for i in -k..=k {
+        let s = i * i;
+        let outer = isqrt(k * k - s);
+        let inner = if (k - 1) * (k - 1) >= s {
+            isqrt((k - 1) * (k - 1) - s) + 1
+        } else {
+            0
+        };
+        for j in inner..=outer {
+            out.push([i, j]);
+            if j != 0 {
+                out.push([i, -j]);
+            }
+        }
+    }
+    out
+}
+
+/// The orientation at `(x, y)` that maximizes `1/kappa(J~)` within the joint limits, on a grid
+/// of `step` (rad) over a full turn.
+fn best_conditioned(m: &Prr3Models, x: f64, y: f64, step: f64) -> Option<Vector3<f64>> {
+    let n = (2.0 * std::f64::consts::PI / step).ceil() as i64;
+    (0..n)
+        .map(|k| -std::f64::consts::PI + k as f64 * step)
+        .filter_map(|phi| {
+            let pose = Vector3::new(x, y, phi);
+            let q = m
+                .robot()
+                .inverse_kinematics_within_limits(&pose, m.mode)
+                .ok()?;
+            let j = m.robot().normalized_jacobian(&pose, &q).ok()?;
+            Some((pose, inverse_condition_number(&j)))
+        })
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(pose, _)| pose)
+}
+
+/// Peak static actuator force (N) at `(x, q)` under [`THESIS_WRENCH`] (see
+/// [`Prr3Objective::PeakActuatorForce`]): `max_i (F |j_i,xy| + T |j_i,phi|)` with `j_i` the
+/// `i`-th column of `A^-1 B`; `None` at a parallel singularity.
+#[must_use]
+pub fn peak_actuator_force(robot: &Prr3, x: &Vector3<f64>, q: &Vector3<f64>) -> Option<f64> {
+    let j = robot.jacobians(x, q).ok()?.forward_kinematic().ok()?;
+    let [force, moment] = THESIS_WRENCH;
+    (0..3)
+        .map(|i| force * j[(0, i)].hypot(j[(1, i)]) + moment * j[(2, i)].abs())
+        .reduce(f64::max)
 }
 
 /// The 3-PRR synthesis study (2.55) with validated parameters.
@@ -429,7 +581,8 @@ impl Prr3Study {
         }
         let home_ok = match params.home {
             HomePosture::Fixed { x, y, phi } => x.is_finite() && y.is_finite() && phi.is_finite(),
-            HomePosture::BestConditioned { x, y, step } => {
+            HomePosture::BestConditioned { x, y, step }
+            | HomePosture::MaxRegularWorkspace { x, y, step } => {
                 x.is_finite() && y.is_finite() && step > 0.0 && step.is_finite()
             }
         };
@@ -683,28 +836,213 @@ impl Prr3Study {
     }
 
     /// The home posture of a design, or `None` when no orientation at the centre is reachable
-    /// within the joint limits.
+    /// within the joint limits (for [`HomePosture::MaxRegularWorkspace`], when no orientation
+    /// satisfies every pose-wise constraint at the centre).
     #[must_use]
     pub fn home_posture(&self, m: &Prr3Models) -> Option<Vector3<f64>> {
         match self.params.home {
             HomePosture::Fixed { x, y, phi } => Some(Vector3::new(x, y, phi)),
-            HomePosture::BestConditioned { x, y, step } => {
-                let n = (2.0 * std::f64::consts::PI / step).ceil() as i64;
-                (0..n)
-                    .map(|k| -std::f64::consts::PI + k as f64 * step)
-                    .filter_map(|phi| {
-                        let pose = Vector3::new(x, y, phi);
-                        let q = m
-                            .robot()
-                            .inverse_kinematics_within_limits(&pose, m.mode)
-                            .ok()?;
-                        let j = m.robot().normalized_jacobian(&pose, &q).ok()?;
-                        Some((pose, inverse_condition_number(&j)))
-                    })
-                    .max_by(|a, b| a.1.total_cmp(&b.1))
-                    .map(|(pose, _)| pose)
+            HomePosture::BestConditioned { x, y, step } => best_conditioned(m, x, y, step),
+            HomePosture::MaxRegularWorkspace { x, y, step } => {
+                let lattice = self.lattice(m);
+                let found = self.race(m, &lattice, x, y, step, &mut 0);
+                found.shells.map(|_| found.home)
             }
         }
+    }
+
+    /// The coarse lattice of the study for design `m`.
+    fn lattice(&self, m: &Prr3Models) -> Lattice {
+        let p = &self.params;
+        let half = 0.5 * p.orientation_range;
+        let n = p.orientation_samples;
+        let fine = if n > 1 { 2 * (n - 1) + 1 } else { 1 };
+        Lattice {
+            step: p.relative_step * m.robot().base_radius(),
+            max_shell: (1.0 / p.relative_step + 1e-9).floor() as i64,
+            coarse: pkm_kinematics::workspace::range_samples(-half, half, n),
+            fine: pkm_kinematics::workspace::range_samples(-half, half, fine),
+        }
+    }
+
+    /// The first probe of `probes` about `home` (lattice step `h`, m) that fails a pose-wise
+    /// constraint, counting the poses checked in `count`.
+    fn first_failure(
+        &self,
+        m: &Prr3Models,
+        home: &Vector3<f64>,
+        h: f64,
+        probes: impl IntoIterator<Item = Probe>,
+        count: &mut usize,
+    ) -> Option<(Probe, PoseFailure)> {
+        probes.into_iter().find_map(|(g, o)| {
+            *count += 1;
+            let pose = home + Vector3::new(g[0] as f64 * h, g[1] as f64 * h, o);
+            self.check_pose(m, &pose).err().map(|f| ((g, o), f))
+        })
+    }
+
+    /// The probes of coarse shell `k`: the centre with the fine orientation samples (so that
+    /// the centre holds on the grid twice as fine), other shells with the coarse ones.
+    fn shell_probes(lattice: &Lattice, k: i64) -> Vec<Probe> {
+        let offsets = if k == 0 {
+            &lattice.fine
+        } else {
+            &lattice.coarse
+        };
+        disc_shell(k)
+            .into_iter()
+            .flat_map(|g| offsets.iter().map(move |&o| (g, o)))
+            .collect()
+    }
+
+    /// Grows the workspace about `home` from shell `from` (every shell below it must already
+    /// hold): the last shell that holds (`from - 1` if `from` fails) and the failure met.
+    fn grow(
+        &self,
+        m: &Prr3Models,
+        lattice: &Lattice,
+        home: &Vector3<f64>,
+        from: i64,
+        count: &mut usize,
+    ) -> (i64, Option<PoseFailure>) {
+        for k in from..=lattice.max_shell {
+            let probes = Self::shell_probes(lattice, k);
+            if let Some((_, f)) = self.first_failure(m, home, lattice.step, probes, count) {
+                return (k - 1, Some(f));
+            }
+        }
+        (lattice.max_shell, None)
+    }
+
+    /// The regular workspace about a fixed home posture.
+    fn workspace_at(
+        &self,
+        m: &Prr3Models,
+        lattice: &Lattice,
+        home: Vector3<f64>,
+        count: &mut usize,
+    ) -> Found {
+        let (k, failure) = self.grow(m, lattice, &home, 0, count);
+        Found {
+            home,
+            shells: (k >= 0).then_some(k),
+            failure,
+        }
+    }
+
+    /// [`HomePosture::MaxRegularWorkspace`]: the orientation at `(x, y)` with the largest
+    /// regular workspace, raced over a grid of `step` then three halvings of the step. When no
+    /// orientation holds at the centre, the best-conditioned one is returned with its failure
+    /// (so the optimizer still sees how far the design is from feasibility).
+    fn race(
+        &self,
+        m: &Prr3Models,
+        lattice: &Lattice,
+        x: f64,
+        y: f64,
+        step: f64,
+        count: &mut usize,
+    ) -> Found {
+        let n = (2.0 * std::f64::consts::PI / step).ceil() as i64;
+        let grid: Vec<f64> = (0..n)
+            .map(|k| -std::f64::consts::PI + k as f64 * step)
+            .collect();
+        // a pre-race on a lattice four times coarser puts the likely winner first, so that
+        // the other candidates meet a high record and drop out after a few poses
+        let coarse = lattice.coarsened(PRE_RACE_FACTOR);
+        let mut pre = Race::default();
+        for &phi in &grid {
+            self.challenge(m, &coarse, &mut pre, Vector3::new(x, y, phi), count);
+        }
+        let mut race = Race::default();
+        if let Some(first) = pre.best.as_ref().map(|b| b.home) {
+            self.challenge(m, lattice, &mut race, first, count);
+        }
+        for &phi in &grid {
+            self.challenge(m, lattice, &mut race, Vector3::new(x, y, phi), count);
+        }
+        race.best.unwrap_or_else(|| Found {
+            home: best_conditioned(m, x, y, step).unwrap_or(Vector3::new(x, y, 0.0)),
+            shells: None,
+            failure: race.centre_failure,
+        })
+    }
+
+    /// One challenger of the race: replaces the record if its workspace is strictly larger.
+    fn challenge(
+        &self,
+        m: &Prr3Models,
+        lattice: &Lattice,
+        race: &mut Race,
+        home: Vector3<f64>,
+        count: &mut usize,
+    ) {
+        let h = lattice.step;
+        let Some(record) = race.best.as_ref().and_then(|b| b.shells) else {
+            let found = self.workspace_at(m, lattice, home, count);
+            if found.shells.is_some() {
+                race.best = Some(found);
+            } else if race.centre_failure.is_none() {
+                race.centre_failure = found.failure;
+            }
+            return;
+        };
+        let target = record + 1;
+        if target > lattice.max_shell {
+            return;
+        }
+        // to beat the record, every pose of shells 0..=target must hold: the poses that
+        // eliminated earlier challengers first, then the decisive shell, then the inner ones
+        let killers: Vec<Probe> = race
+            .killers
+            .iter()
+            .filter(|(g, _)| g[0] * g[0] + g[1] * g[1] <= target * target)
+            .copied()
+            .collect();
+        if self.first_failure(m, &home, h, killers, count).is_some() {
+            return;
+        }
+        for k in std::iter::once(target).chain(0..target) {
+            let probes = Self::shell_probes(lattice, k);
+            if let Some((probe, _)) = self.first_failure(m, &home, h, probes, count) {
+                race.killers.insert(0, probe);
+                race.killers.truncate(MAX_KILLERS);
+                return;
+            }
+        }
+        let (k, failure) = self.grow(m, lattice, &home, target + 1, count);
+        race.best = Some(Found {
+            home,
+            shells: Some(k),
+            failure,
+        });
+    }
+
+    /// Shrinks the workspace until the outer annulus `((K - 1) h, K h]` holds on the grid
+    /// twice as fine (step `h / 2`, twice the orientation samples), so that the reported
+    /// `R_w` survives the re-check of [`Prr3Study::verify`] where it is most likely to fail:
+    /// near the boundary the optimizer pushes designs onto.
+    fn robust(&self, m: &Prr3Models, lattice: &Lattice, found: &mut Found, count: &mut usize) {
+        let Some(mut k) = found.shells else {
+            return;
+        };
+        let h = 0.5 * lattice.step;
+        while k >= 1 {
+            let probes: Vec<Probe> = [2 * k, 2 * k - 1]
+                .into_iter()
+                .flat_map(disc_shell)
+                .flat_map(|g| lattice.fine.iter().map(move |&o| (g, o)))
+                .collect();
+            match self.first_failure(m, &found.home, h, probes, count) {
+                Some((_, f)) => {
+                    found.failure = Some(f);
+                    k -= 1;
+                }
+                None => break,
+            }
+        }
+        found.shells = Some(k);
     }
 
     /// The regular-workspace search of a design about `home` at the study's resolution,
@@ -760,6 +1098,8 @@ impl Prr3Study {
             constraints: Vec::new(),
             global_conditioning: None,
             worst_stiffness: None,
+            first_frequency: None,
+            peak_actuator_force: None,
             limited_by: None,
             infeasibility: None,
             poses_evaluated: 0,
@@ -805,41 +1145,46 @@ impl Prr3Study {
                 return e;
             }
         };
-        let Some(home) = self.home_posture(&models) else {
+        let lattice = self.lattice(&models);
+        let mut count = 0;
+        let found = match self.params.home {
+            HomePosture::MaxRegularWorkspace { x, y, step } => {
+                Some(self.race(&models, &lattice, x, y, step, &mut count))
+            }
+            _ => self
+                .home_posture(&models)
+                .map(|home| self.workspace_at(&models, &lattice, home, &mut count)),
+        };
+        let Some(mut found) = found else {
             e.constraints = penalty(g1);
             e.infeasibility = Some(Infeasibility::Centre {
                 failure: PoseFailure::Unreachable { leg: 0 },
             });
             return e;
         };
+        self.robust(&models, &lattice, &mut found, &mut count);
+        let home = found.home;
         e.home = Some([home[0], home[1], home[2]]);
-        let search = self.search(&models, &home, 1);
-        // worst constraint values over the orientations at the centre
+        // worst constraint values over the (fine) orientations at the centre
         let mut g = vec![g1];
         g.extend(std::iter::repeat_n(f64::NEG_INFINITY, n_pose));
-        for pose in search.poses_within(0.0) {
+        for &o in &lattice.fine {
+            let pose = home + Vector3::new(0.0, 0.0, o);
             for (gi, v) in g[1..].iter_mut().zip(self.pose_constraints(&models, &pose)) {
                 *gi = gi.max(v);
             }
         }
         e.constraints = g;
-        let Ok(found) = regular_workspace(&search, |pose| self.check_pose(&models, pose).is_ok())
-        else {
-            e.infeasibility = Some(Infeasibility::Model {
-                reason: "invalid workspace search".to_string(),
-            });
-            return e;
-        };
-        e.poses_evaluated = found.evaluations;
-        e.limited_by = found
-            .failure
-            .and_then(|pose| self.check_pose(&models, &pose).err());
-        let Some(radius) = found.radius else {
+        e.poses_evaluated = count;
+        e.limited_by = found.failure;
+        let Some(shells) = found.shells else {
             if let Some(failure) = e.limited_by {
                 e.infeasibility = Some(Infeasibility::Centre { failure });
             }
             return e;
         };
+        let radius = shells as f64 * lattice.step;
+        let search = self.search(&models, &home, 1);
         e.workspace_radius = Some(radius);
         let wants = |o| self.params.objectives.contains(&o);
         if wants(Prr3Objective::GlobalConditioning) || wants(Prr3Objective::WorstStiffness) {
@@ -856,7 +1201,69 @@ impl Prr3Study {
                 e.worst_stiffness = Some(worst);
             }
         }
+        if wants(Prr3Objective::FirstNaturalFrequency) {
+            e.first_frequency = self.worst_over(&models, &search, radius, f64::min, |x, q| {
+                self.first_frequency(&models, &d, x, q)
+            });
+        }
+        if wants(Prr3Objective::PeakActuatorForce) {
+            e.peak_actuator_force = self.worst_over(&models, &search, radius, f64::max, |x, q| {
+                peak_actuator_force(models.robot(), x, q)
+            });
+        }
         e
+    }
+
+    /// `fold` of `value(x, q)` over the poses of the regular workspace of radius `radius`;
+    /// `None` if a pose has no value (an error of the model at an admissible pose).
+    fn worst_over(
+        &self,
+        m: &Prr3Models,
+        search: &pkm_kinematics::RegularWorkspaceSearch<3>,
+        radius: f64,
+        fold: fn(f64, f64) -> f64,
+        value: impl Fn(&Vector3<f64>, &Vector3<f64>) -> Option<f64>,
+    ) -> Option<f64> {
+        search
+            .poses_within(radius)
+            .iter()
+            .map(|x| {
+                let q = m.robot().inverse_kinematics(x, m.mode).ok()?;
+                value(x, &q).filter(|v| v.is_finite())
+            })
+            .try_fold(None, |acc: Option<f64>, v| {
+                v.map(|v| Some(acc.map_or(v, |a| fold(a, v))))
+            })
+            .flatten()
+    }
+
+    /// First natural frequency `f_n1` (Hz), (2.9)-(2.11), of design `d` at `(x, q)`: the
+    /// in-plane block `(x, y, rot_z)` of the stiffness (2.37) against the operational mass
+    /// matrix (2.29). `None` if a model fails (e.g. a singular pose).
+    pub fn first_frequency(
+        &self,
+        m: &Prr3Models,
+        d: &[f64; 5],
+        x: &Vector3<f64>,
+        q: &Vector3<f64>,
+    ) -> Option<f64> {
+        use pkm_dynamics::InverseDynamics;
+        let k6 = m.stiffness.stiffness(x, q).ok()?;
+        let idx = [0, 1, 5];
+        let k = pkm_kinematics::na::Matrix3::from_fn(|r, c| k6[(idx[r], idx[c])]);
+        let masses = Prr3Masses::new(
+            d[3],
+            d[4],
+            self.params.material.density(),
+            self.params.slider_mass,
+        )
+        .ok()?;
+        let dynamics = Prr3Dynamics::new(*m.robot(), masses).ok()?;
+        let zero = Vector3::zeros();
+        let state = pkm_dynamics::MotionState::new(*x, zero, zero, *q, zero, zero).ok()?;
+        let mass = dynamics.operational_mass_matrix(&state).ok()?;
+        let modes = pkm_stiffness::natural_frequencies(&k, &mass).ok()?;
+        Some(modes.first_frequency())
     }
 
     /// Re-evaluates a design on a grid `refine` times finer (step and orientation spacing):
@@ -883,6 +1290,8 @@ impl Prr3Study {
             Prr3Objective::WorkspaceRadius => e.workspace_radius.unwrap_or(0.0),
             Prr3Objective::GlobalConditioning => e.global_conditioning.unwrap_or(0.0),
             Prr3Objective::WorstStiffness => e.worst_stiffness.unwrap_or(0.0),
+            Prr3Objective::FirstNaturalFrequency => e.first_frequency.unwrap_or(0.0),
+            Prr3Objective::PeakActuatorForce => e.peak_actuator_force.unwrap_or(f64::INFINITY),
         }
     }
 }

@@ -3,8 +3,8 @@
 //! optimizers of `pkm-moo` while keeping the physical values.
 
 use pkm_moo::{
-    Evaluation, EvaluationError, Individual, Nsga2, OptimizationResult, Problem, Sampling,
-    Termination, Variable, minimize,
+    Evaluation, EvaluationError, Individual, Nsga2, OptimizationResult, Problem, Run, Sampling,
+    Termination, Variable,
 };
 
 use crate::error::Result;
@@ -192,13 +192,28 @@ impl<F: DesignFamily> Synthesis<F> {
         generations: usize,
         seed: u64,
     ) -> Result<SynthesisResult> {
+        self.run_nsga2_observed(pop_size, generations, seed, &mut |_, _| {})
+    }
+
+    /// [`Synthesis::run_nsga2`] calling `observer(generation, evaluations)` after the initial
+    /// population and after every generation (e.g. for a progress bar); `generation` counts
+    /// from 1 up to `generations`.
+    ///
+    /// # Errors
+    /// [`DesignError::Moo`](crate::DesignError::Moo) if the optimizer rejects its settings.
+    pub fn run_nsga2_observed(
+        &self,
+        pop_size: usize,
+        generations: usize,
+        seed: u64,
+        observer: &mut dyn FnMut(usize, usize),
+    ) -> Result<SynthesisResult> {
         let algorithm = Nsga2::new(pop_size)?.with_sampling(Sampling::Sobol);
-        let optimization = minimize(
-            self,
-            algorithm,
-            &Termination::generations(generations),
-            seed,
-        )?;
+        let mut run = Run::new(self, algorithm, seed)?;
+        observer(run.generation(), run.n_evaluations());
+        let optimization = run.run_until(&Termination::generations(generations), |r| {
+            observer(r.generation(), r.n_evaluations());
+        })?;
         let front = optimization.front.iter().map(|i| self.record(i)).collect();
         let population = optimization
             .population

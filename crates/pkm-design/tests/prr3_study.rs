@@ -1,9 +1,10 @@
 //! Tests of the 3-PRR synthesis study (thesis sec. 2.5).
 
 use pkm_design::{
-    CollisionSettings, DesignFamily, Infeasibility, Prr3Study, Prr3StudyParams, Synthesis,
-    WorkingModeChoice,
+    CollisionSettings, DesignFamily, HomePosture, Infeasibility, Prr3Objective, Prr3Study,
+    Prr3StudyParams, Synthesis, WorkingModeChoice,
 };
+use pkm_kinematics::Mechanism;
 use pkm_kinematics::na::Vector3;
 use proptest::prelude::*;
 use rand::{RngExt, SeedableRng};
@@ -125,13 +126,14 @@ fn feasibility_matches_the_constraint_signs() {
 }
 
 /// Brute force: the distance from the centre to the nearest failing pose of a dense grid
-/// (half the step) over a box around the found workspace, every orientation sample.
+/// (half the step, twice the orientation samples: the grid the reported `R_w` is made robust
+/// on) over a box around the found workspace.
 fn nearest_failure(s: &Prr3Study, x: &[f64], radius: f64) -> f64 {
     let models = s.models_of(x).unwrap();
     let home = Vector3::from(s.evaluate(x).home.unwrap());
-    let search = s.search(&models, &home, 1);
-    let h = 0.5 * search.step;
-    let extent = radius + 3.0 * search.step;
+    let search = s.search(&models, &home, 2);
+    let h = search.step;
+    let extent = radius + 6.0 * h;
     let n = (extent / h).ceil() as i64;
     let phis = pkm_kinematics::workspace::range_samples(
         -search.orientations[0].half_range,
@@ -261,7 +263,7 @@ fn run_is_deterministic_whatever_the_thread_count() {
 fn pareto_designs_stay_feasible_on_a_grid_twice_as_fine() {
     let s = study(coarse());
     let problem = Synthesis::new(study(coarse()));
-    let result = problem.run_nsga2(16, 6, 5).unwrap();
+    let result = problem.run_nsga2(20, 10, 5).unwrap();
     assert!(!result.front.is_empty());
     let kept = result.front.iter().filter(|d| s.verify(&d.x, 2)).count();
     let fraction = kept as f64 / result.front.len() as f64;
@@ -270,6 +272,51 @@ fn pareto_designs_stay_feasible_on_a_grid_twice_as_fine() {
         "{kept} of {} stay feasible",
         result.front.len()
     );
+}
+
+#[test]
+fn max_regular_workspace_home_beats_every_grid_orientation() {
+    // the race's winner against plain searches at each orientation of its grid
+    let s = study(coarse());
+    let step = 5f64.to_radians();
+    for x in [
+        [1.412, 0.319, 0.620, 0.026, 0.023],
+        [3.066, 1.283, 1.896, 0.036, 0.056],
+        [1.0, 0.3, 0.6, 0.03, 0.05],
+    ] {
+        let e = s.evaluate(&x);
+        let (Some(rw), Some(home)) = (e.workspace_radius, e.home) else {
+            panic!("{x:?} has no workspace: {e:?}");
+        };
+        let fixed = |phi: f64| {
+            study(Prr3StudyParams {
+                home: HomePosture::Fixed {
+                    x: 0.0,
+                    y: 0.0,
+                    phi,
+                },
+                ..coarse()
+            })
+            .evaluate(&x)
+            .workspace_radius
+        };
+        // the reported radius is the plain search's at the chosen posture
+        assert_eq!(fixed(home[2]), Some(rw), "{x:?}");
+        let h = s.params().relative_step * x[0];
+        let mut best_grid = 0.0f64;
+        for k in 0..72 {
+            let phi = -std::f64::consts::PI + f64::from(k) * step;
+            if let Some(r) = fixed(phi) {
+                best_grid = best_grid.max(r);
+            }
+        }
+        // the robust shrink of the winner may cost it at most one step against a loser
+        assert!(
+            rw + h + 1e-12 >= best_grid,
+            "{x:?}: R_w {rw} < grid best {best_grid}"
+        );
+        assert!(rw > 0.0, "{x:?}");
+    }
 }
 
 #[test]
@@ -300,4 +347,122 @@ proptest! {
         prop_assert!(g.iter().all(|v| v.is_finite()));
         prop_assert_eq!(ok, g.iter().all(|&v| v <= 0.0));
     }
+}
+
+/// Poses of the regular workspace of design II of Table 2.4 (default home posture, coarse).
+fn design_ii_poses() -> (Prr3Study, pkm_design::Prr3Models, Vec<Vector3<f64>>) {
+    let s = study(coarse());
+    let x = [3.066, 1.283, 1.896, 0.036, 0.056];
+    let e = s.evaluate(&x);
+    let models = s.models_of(&x).unwrap();
+    let home = Vector3::from(e.home.unwrap());
+    let poses = s
+        .search(&models, &home, 1)
+        .poses_within(e.workspace_radius.unwrap());
+    let picked = poses.iter().step_by(poses.len() / 7 + 1).copied().collect();
+    (s, models, picked)
+}
+
+#[test]
+fn peak_actuator_force_matches_finite_difference_virtual_work() {
+    let (_, models, poses) = design_ii_poses();
+    let robot = models.robot();
+    let mode = models.mode;
+    let [f, t] = pkm_design::prr3::THESIS_WRENCH;
+    for x in poses {
+        let q = robot.inverse_kinematics(&x, mode).unwrap();
+        let peak = pkm_design::prr3::peak_actuator_force(robot, &x, &q).unwrap();
+        // dq/dx by central differences of the inverse kinematics, then dx/dq = its inverse:
+        // virtual work tau . dq = w . dx gives tau = (dx/dq)^T w
+        let h = 1e-6;
+        let mut dq_dx = pkm_kinematics::na::Matrix3::zeros();
+        for c in 0..3 {
+            let mut e = Vector3::zeros();
+            e[c] = h;
+            let dq = robot.inverse_kinematics(&(x + e), mode).unwrap()
+                - robot.inverse_kinematics(&(x - e), mode).unwrap();
+            dq_dx.set_column(c, &(dq / (2.0 * h)));
+        }
+        let dx_dq = dq_dx.try_inverse().unwrap();
+        // brute force over the wrench set: force direction on a 0.25 deg grid, both moment signs
+        let mut brute: f64 = 0.0;
+        for k in 0..1440 {
+            let a = f64::from(k) * 0.25f64.to_radians();
+            for sign in [-1.0, 1.0] {
+                let w = Vector3::new(f * a.cos(), f * a.sin(), sign * t);
+                brute = brute.max((dx_dq.transpose() * w).amax());
+            }
+        }
+        assert!(
+            (peak - brute).abs() <= 1e-4 * peak,
+            "{x:?}: closed form {peak} N, brute force {brute} N"
+        );
+    }
+}
+
+#[test]
+fn first_frequency_agrees_with_an_independent_eigen_computation() {
+    use pkm_dynamics::InverseDynamics;
+    let (s, models, poses) = design_ii_poses();
+    let d = [3.066, 1.283, 1.896, 0.036, 0.056];
+    let dynamics = pkm_dynamics::Prr3Dynamics::new(
+        *models.robot(),
+        pkm_dynamics::Prr3Masses::new(d[3], d[4], 7850.0, s.params().slider_mass).unwrap(),
+    )
+    .unwrap();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    for x in poses {
+        let q = models.robot().inverse_kinematics(&x, models.mode).unwrap();
+        let f1 = s.first_frequency(&models, &d, &x, &q).unwrap();
+        let lambda = (2.0 * std::f64::consts::PI * f1).powi(2);
+        let k6 = models.stiffness.stiffness(&x, &q).unwrap();
+        let idx = [0, 1, 5];
+        let k = pkm_kinematics::na::Matrix3::from_fn(|r, c| k6[(idx[r], idx[c])]);
+        let zero = Vector3::zeros();
+        let state = pkm_dynamics::MotionState::new(x, zero, zero, q, zero, zero).unwrap();
+        let m = dynamics.operational_mass_matrix(&state).unwrap();
+        // lambda is a root of det(K - lambda M) ...
+        let scale = k.determinant().abs();
+        assert!(
+            (k - m * lambda).determinant().abs() <= 1e-6 * scale,
+            "{x:?}: det(K - lambda M) = {}",
+            (k - m * lambda).determinant()
+        );
+        // ... and the smallest one: every Rayleigh quotient is at least lambda
+        for _ in 0..200 {
+            let v = Vector3::new(
+                rng.random::<f64>() - 0.5,
+                rng.random::<f64>() - 0.5,
+                rng.random::<f64>() - 0.5,
+            );
+            let quotient = (v.transpose() * k * v)[0] / (v.transpose() * m * v)[0];
+            assert!(quotient >= lambda * (1.0 - 1e-9), "{quotient} < {lambda}");
+        }
+    }
+    // the objective is the lowest frequency over the workspace
+    let with = study(Prr3StudyParams {
+        objectives: vec![
+            Prr3Objective::MovingMass,
+            Prr3Objective::FirstNaturalFrequency,
+            Prr3Objective::PeakActuatorForce,
+        ],
+        ..coarse()
+    });
+    let e = with.evaluate(&d);
+    let home = Vector3::from(e.home.unwrap());
+    let q = models
+        .robot()
+        .inverse_kinematics(&home, models.mode)
+        .unwrap();
+    let at_home = with.first_frequency(&models, &d, &home, &q).unwrap();
+    let lowest = e.first_frequency.unwrap();
+    assert!(lowest > 0.0 && lowest <= at_home, "{lowest} vs {at_home}");
+    let peak = e.peak_actuator_force.unwrap();
+    let at_home_force = pkm_design::prr3::peak_actuator_force(models.robot(), &home, &q).unwrap();
+    assert!(peak >= at_home_force && peak.is_finite());
+    let assessed = with.assess(&d);
+    assert_eq!(
+        assessed.objectives,
+        vec![e.moving_mass.unwrap(), lowest, peak]
+    );
 }

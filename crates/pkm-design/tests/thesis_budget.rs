@@ -47,4 +47,12 @@ fn thesis_budget_run() {
             d.x, d.objectives[0], d.objectives[1]
         );
     }
+    // the checks at the thesis budget
+    let fraction = verified as f64 / result.front.len() as f64;
+    assert!(
+        fraction >= 0.95,
+        "only {verified} of {} verified",
+        result.front.len()
+    );
+    assert!(hv(&ours) >= hv(&thesis));
 }
