@@ -2,18 +2,14 @@
 //! arm: the conclusion of sec. 3.4.3.5 (M3 with `eta = 4/3`) under eq. (3.22) as printed, what
 //! the energy-consistent reflection gives, and the structure of Tables 3.15-3.17.
 //!
-//! The workflow itself lives in `examples/orthoglide_motor_selection.rs` (which prints the
-//! tables side by side) and is included here so that both run the same code. The model is not
-//! the thesis' (Guegan 2003, not given): the forces are compared with Tables 3.15-3.16 in
+//! The workflow lives in `pkm::thesis::motor_selection` (the example
+//! `examples/orthoglide_motor_selection.rs` and `pkm reproduce` print its report). The model is
+//! not the thesis' (Guegan 2003, not given): the forces are compared with Tables 3.15-3.16 in
 //! `docs/validation/motor_selection.md`, and only relations that do not depend on the model's
 //! masses are asserted cell by cell.
 
-#[allow(dead_code)] // `main` and the printing helpers are used by the example only
-#[path = "../examples/orthoglide_motor_selection.rs"]
-mod workflow;
-
 use pkm::motors::{Check, DutyCycle, InertiaReflection, SelectionReport};
-use workflow::{
+use pkm::thesis::motor_selection::{
     MOTORS, RADII, TABLE_3_15, TABLE_3_16, all_duty_cycles, drive, peaks, selection, worst_power,
 };
 

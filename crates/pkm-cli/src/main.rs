@@ -1,5 +1,157 @@
-//! The `pkm` command. Its subcommands arrive with the issue that introduces the CLI.
+//! The `pkm` command: reproduces the thesis' studies (`pkm reproduce`) and runs user studies
+//! from TOML files (`pkm design`, `pkm place`, `pkm motors`, `pkm trajectory`; examples in
+//! `examples/configs/`).
+//!
+//! Every run writes one folder (Markdown report, SVG figures, CSV/JSON data) all-or-nothing:
+//! on any error the folder is not created. A bad configuration value is reported with the
+//! file, the field and the value, and the exit code is 1 (2 for a bad command line).
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
-fn main() {
-    println!("pkm: the command-line interface is not implemented yet; see the README.");
+mod config;
+mod design;
+mod error;
+mod motors;
+mod place;
+mod progress;
+mod reproduce;
+mod trajectory;
+
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use crate::error::{CliError, Result};
+
+/// Design, analysis and optimal use of parallel kinematic machines.
+#[derive(Debug, Parser)]
+#[command(name = "pkm", version, about, long_about = None)]
+struct Cli {
+    /// Seed of every random choice (runs are reproducible for a given seed).
+    #[arg(long, global = true, default_value_t = 1)]
+    seed: u64,
+    /// Worker threads of the parallel evaluations (default: one per core).
+    #[arg(long, global = true, value_parser = clap::value_parser!(u16).range(1..))]
+    threads: Option<u16>,
+    /// Print a machine-readable JSON summary on standard output (and no progress bars).
+    #[arg(long, global = true)]
+    json: bool,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Run the three studies of the thesis with embedded defaults and write one report.
+    Reproduce {
+        /// Output folder (must not exist or be empty).
+        #[arg(long, default_value = "pkm-report")]
+        out: PathBuf,
+        /// Small budgets (about a minute) instead of the thesis' budgets.
+        #[arg(long)]
+        quick: bool,
+        /// Budget by name (overrides --quick); `tiny` is for tests.
+        #[arg(long, hide = true, value_enum)]
+        budget: Option<reproduce::Budget>,
+    },
+    /// 3-PRR dimensional synthesis (chapter 2) from a TOML file.
+    Design(FileArgs),
+    /// Orthoglide 3-axis path placement (chapter 4) from a TOML file.
+    Place(FileArgs),
+    /// Motor selection for the Orthoglide 5-axis arm (chapter 3) from a TOML file.
+    Motors(FileArgs),
+    /// Joint motion and actuator forces of an Orthoglide along a path, from a TOML file.
+    Trajectory(FileArgs),
+}
+
+#[derive(Debug, clap::Args)]
+struct FileArgs {
+    /// The study file (TOML).
+    file: PathBuf,
+    /// Output folder (must not exist or be empty); default `pkm-out/<file stem>`.
+    #[arg(long)]
+    out: Option<PathBuf>,
+}
+
+impl FileArgs {
+    fn out(&self) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| {
+            let stem = self
+                .file
+                .file_stem()
+                .map_or_else(|| "study".into(), |s| s.to_string_lossy().into_owned());
+            Path::new("pkm-out").join(stem)
+        })
+    }
+}
+
+fn execute(cli: &Cli) -> Result<()> {
+    if let Some(threads) = cli.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(threads))
+            .build_global()
+            .map_err(|e| CliError::Threads {
+                threads: usize::from(threads),
+                message: e.to_string(),
+            })?;
+    }
+    let progress = !cli.json;
+    let (name, out, (report, summary)) = match &cli.command {
+        Command::Reproduce { out, quick, budget } => {
+            let budget = budget.unwrap_or(if *quick {
+                reproduce::Budget::Quick
+            } else {
+                reproduce::Budget::Full
+            });
+            (
+                "reproduce",
+                out.clone(),
+                reproduce::run(budget, cli.seed, progress)?,
+            )
+        }
+        Command::Design(a) => ("design", a.out(), design::run(&a.file, cli.seed, progress)?),
+        Command::Place(a) => ("place", a.out(), place::run(&a.file, cli.seed, progress)?),
+        Command::Motors(a) => ("motors", a.out(), motors::run(&a.file)?),
+        Command::Trajectory(a) => ("trajectory", a.out(), trajectory::run(&a.file)?),
+    };
+    report.write_atomically(&out, "report.md")?;
+    if cli.json {
+        let files: Vec<&str> = report.files.iter().map(|f| f.name.as_str()).collect();
+        let json = serde_json::json!({
+            "command": name,
+            "out": out.display().to_string(),
+            "report": "report.md",
+            "files": files,
+            "summary": summary,
+        });
+        println!("{}", serde_json::to_string_pretty(&json)?);
+    } else {
+        println!(
+            "pkm {name}: report written to {} ({} files)",
+            out.join("report.md").display(),
+            report.files.len() + 1
+        );
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match execute(&cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("pkm: error: {e}");
+            let mut source = std::error::Error::source(&e);
+            while let Some(s) = source {
+                eprintln!("  caused by: {s}");
+                source = s.source();
+            }
+            ExitCode::FAILURE
+        }
+    }
 }

@@ -289,6 +289,26 @@ proptest! {
         prop_assert!((j - fd).amax() < 1e-6 * (1.0 + fd.amax()));
     }
 
+    /// The analytic joint rates against the velocity model `B qdot = A xdot` solved in
+    /// general form, and against central differences of the inverse kinematics.
+    #[test]
+    fn joint_rates_match_the_velocity_model_and_finite_differences(
+        u in prop::array::uniform3(0.1f64..0.9),
+        v in prop::array::uniform3(-1.0f64..1.0),
+    ) {
+        let robot = Orthoglide::orthoglide_3axis().unwrap();
+        let (p, pdot) = (in_cube(u, &robot), Vector3::from(v));
+        let rho = robot.inverse_kinematics(&p, WorkingMode(0)).unwrap();
+        let rates = robot.joint_rates(&p, &rho, &pdot).unwrap();
+        let jac = robot.jacobians(&p, &rho).unwrap();
+        let general = pkm_kinematics::linalg::solve(&jac.b, &(jac.a * pdot)).unwrap();
+        prop_assert!((rates - general).amax() < 1e-12 * (1.0 + general.amax()), "{rates} vs {general}");
+        let h = 1e-6;
+        let ik = |t: f64| robot.inverse_kinematics(&(p + pdot * t), WorkingMode(0)).unwrap();
+        let fd = (ik(h) - ik(-h)) / (2.0 * h);
+        prop_assert!((rates - fd).amax() < 1e-6 * (1.0 + fd.amax()), "{rates} vs {fd}");
+    }
+
     /// The analytic joint accelerations against central differences of the joint rates
     /// along the motion.
     #[test]

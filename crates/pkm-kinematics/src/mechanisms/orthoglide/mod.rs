@@ -428,6 +428,29 @@ impl Mechanism<3> for Orthoglide {
         self.link_length
     }
 
+    /// Analytic: `B` is diagonal (3.19), so `(p_i - rho_i) rhodot_i = (p - rho_i e_i) . pdot`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`]; [`KinematicsError::Singular`] (serial) where
+    /// `p_i = rho_i`.
+    fn joint_rates(&self, x: &Vector<3>, q: &Vector<3>, xdot: &Vector<3>) -> Result<Vector<3>> {
+        ensure_finite("pose", x.as_slice())?;
+        ensure_finite("joint position", q.as_slice())?;
+        ensure_finite("operational velocity", xdot.as_slice())?;
+        let mut qdot = Vector::<3>::zeros();
+        for i in 0..3 {
+            let pivot = x[i] - q[i];
+            if pivot == 0.0 {
+                return Err(KinematicsError::Singular {
+                    kind: Singularity::Serial,
+                    inverse_condition: 0.0,
+                });
+            }
+            qdot[i] = (x - Self::axis(i) * q[i]).dot(xdot) / pivot;
+        }
+        Ok(qdot)
+    }
+
     /// Analytic: differentiating `|p - rho_i e_i|^2 = L^2` twice gives
     /// `(p_i - rho_i) rhoddot_i = (p - B_i) . pddot + |pdot - rhodot_i e_i|^2`.
     fn joint_accelerations(

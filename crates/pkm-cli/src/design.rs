@@ -1,0 +1,192 @@
+//! `pkm design FILE.toml`: a 3-PRR dimensional synthesis (problem 2.55) with the user's
+//! budget, bounds, material and model settings, through `pkm_design::study`.
+
+use std::path::Path;
+
+use pkm::design::study::{Budget, Prr3StudyOutcome, prr3_report, run_prr3_study};
+use pkm::design::{Prr3Bounds, Prr3StudyParams, WorkingModeChoice};
+use pkm::report::Report;
+use pkm::stiffness::Material;
+use serde::Deserialize;
+
+use crate::config::{Checker, load};
+use crate::error::Result;
+use crate::progress;
+
+/// The file `pkm design` reads.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignConfig {
+    /// The optimizer's budget.
+    pub study: StudyConfig,
+    /// Model settings (default: the thesis', [`pkm::thesis::prr3_study`]).
+    #[serde(default)]
+    pub model: ModelConfig,
+    /// Bounds of `[R, r, L_b, r_j, r_p]` (default: Table 2.2).
+    pub bounds: Option<BoundsConfig>,
+    /// Material (default: steel).
+    pub material: Option<MaterialConfig>,
+}
+
+/// The budget of NSGA-II.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StudyConfig {
+    /// Designs per generation.
+    pub population: i64,
+    /// Generations.
+    pub generations: i64,
+}
+
+/// Model settings; every field is optional.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelConfig {
+    /// Lattice step of the workspace search as a fraction of `R`.
+    pub relative_step: Option<f64>,
+    /// Orientation samples over `Delta phi`.
+    pub orientation_samples: Option<i64>,
+    /// `Delta phi` (deg).
+    pub orientation_range_deg: Option<f64>,
+    /// Smallest admissible `1/kappa(J~)`.
+    pub min_inverse_condition: Option<f64>,
+    /// Slider mass `m_s` (kg).
+    pub slider_mass_kg: Option<f64>,
+    /// A fixed working mode `0..=7`.
+    pub working_mode: Option<i64>,
+    /// The working mode as a sixth design variable instead.
+    #[serde(default)]
+    pub working_mode_as_variable: bool,
+}
+
+/// Design-variable bounds (m).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BoundsConfig {
+    /// Lower bounds of `[R, r, L_b, r_j, r_p]` (m).
+    pub lower_m: [f64; 5],
+    /// Upper bounds (m).
+    pub upper_m: [f64; 5],
+}
+
+/// An isotropic material.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialConfig {
+    /// Young modulus `E` (Pa).
+    pub youngs_modulus_pa: f64,
+    /// Poisson ratio `nu`.
+    pub poisson_ratio: f64,
+    /// Density (kg/m^3).
+    pub density_kg_per_m3: f64,
+}
+
+/// Maps the file onto the study parameters and the budget.
+fn params(file: &Path, cfg: &DesignConfig) -> Result<(Prr3StudyParams, Budget)> {
+    let c = Checker::new(file);
+    let budget = Budget {
+        population: c.positive_int("study.population", cfg.study.population)?,
+        generations: c.positive_int("study.generations", cfg.study.generations)?,
+    };
+    let mut p = pkm::thesis::prr3_study();
+    let m = &cfg.model;
+    if let Some(v) = m.relative_step {
+        p.relative_step = c.fraction("model.relative_step", v)?;
+    }
+    if let Some(v) = m.orientation_samples {
+        p.orientation_samples = c.positive_int("model.orientation_samples", v)?;
+    }
+    if let Some(v) = m.orientation_range_deg {
+        p.orientation_range = c
+            .non_negative("model.orientation_range_deg", v)?
+            .to_radians();
+    }
+    if let Some(v) = m.min_inverse_condition {
+        p.min_inverse_condition = c.fraction("model.min_inverse_condition", v)?;
+    }
+    if let Some(v) = m.slider_mass_kg {
+        p.slider_mass = c.non_negative("model.slider_mass_kg", v)?;
+    }
+    if let Some(v) = m.working_mode {
+        let mode = u32::try_from(v)
+            .ok()
+            .filter(|&v| v <= 7)
+            .ok_or_else(|| c.error("model.working_mode", v, "must be an integer in 0..=7"))?;
+        p.working_mode = WorkingModeChoice::Fixed(mode);
+    }
+    if m.working_mode_as_variable {
+        p.working_mode = WorkingModeChoice::DesignVariable;
+    }
+    if let Some(b) = &cfg.bounds {
+        for k in 0..5 {
+            let lo = c.non_negative(&format!("bounds.lower_m[{k}]"), b.lower_m[k])?;
+            let hi = c.positive(&format!("bounds.upper_m[{k}]"), b.upper_m[k])?;
+            if hi <= lo {
+                return Err(c.error(
+                    &format!("bounds.upper_m[{k}]"),
+                    hi,
+                    "must be above bounds.lower_m",
+                ));
+            }
+        }
+        p.bounds = Prr3Bounds {
+            lower: b.lower_m,
+            upper: b.upper_m,
+        };
+    }
+    if let Some(mat) = &cfg.material {
+        let nu = mat.poisson_ratio;
+        if !(nu.is_finite() && nu > -1.0 && nu < 0.5) {
+            return Err(c.error("material.poisson_ratio", nu, "must lie in (-1, 0.5)"));
+        }
+        p.material = Material::new(
+            c.positive("material.youngs_modulus_pa", mat.youngs_modulus_pa)?,
+            nu,
+            c.positive("material.density_kg_per_m3", mat.density_kg_per_m3)?,
+        )
+        .map_err(|e| c.error("material", "(table)", &e.to_string()))?;
+    }
+    Ok((p, budget))
+}
+
+/// Runs the synthesis of `params` at `budget` with a progress bar over the generations.
+pub fn synthesis(
+    params: &Prr3StudyParams,
+    budget: Budget,
+    seed: u64,
+    show_progress: bool,
+) -> Result<Prr3StudyOutcome> {
+    let bar = progress::bar(
+        budget.generations,
+        "3-PRR synthesis (NSGA-II)",
+        show_progress,
+    );
+    let mut observer = |generation: usize, _evaluations: usize| bar.set_position(generation as u64);
+    let outcome = run_prr3_study(params, budget, seed, Some(&mut observer))?;
+    bar.finish_and_clear();
+    Ok(outcome)
+}
+
+/// The JSON summary of a synthesis.
+#[must_use]
+pub fn summary(outcome: &Prr3StudyOutcome) -> serde_json::Value {
+    serde_json::json!({
+        "evaluations": outcome.n_evaluations,
+        "failed": outcome.n_failed,
+        "pareto_designs": outcome.front.len(),
+        "verified_fraction": outcome.verified_fraction(),
+        "hypervolume": outcome.hypervolume_ours,
+        "elapsed_s": outcome.elapsed_seconds,
+    })
+}
+
+/// Result of `pkm design`: the report and the JSON summary.
+pub fn run(file: &Path, seed: u64, show_progress: bool) -> Result<(Report, serde_json::Value)> {
+    let cfg: DesignConfig = load(file)?;
+    let (params, budget) = params(file, &cfg)?;
+    let outcome = synthesis(&params, budget, seed, show_progress)?;
+    let mut report = Report::new();
+    report.markdown = format!("# 3-PRR synthesis: {}\n\n", file.display());
+    report.append(prr3_report(&outcome)?)?;
+    Ok((report, summary(&outcome)))
+}

@@ -1,0 +1,77 @@
+//! The one error type of the `pkm` command.
+
+use std::path::PathBuf;
+
+/// Everything that makes a `pkm` run fail. Each message names what to fix: the file, the
+/// field and the value for a bad configuration, the folder for an output problem.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum CliError {
+    /// The configuration file cannot be read.
+    #[error("{}: cannot read the file: {source}", file.display())]
+    Read {
+        /// The file.
+        file: PathBuf,
+        /// The I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// A field of a configuration file has a bad value (wrong type, out of range, unknown
+    /// field, missing field).
+    #[error("{}: field `{field}` = {value}: {reason}", file.display())]
+    Field {
+        /// The file.
+        file: PathBuf,
+        /// Dotted path of the field (`study.population`).
+        field: String,
+        /// The value as written (or `(missing)`).
+        value: String,
+        /// What is wrong, and what is expected.
+        reason: String,
+    },
+    /// The file is not valid TOML.
+    #[error("{}: line {line}: {message}", file.display())]
+    Syntax {
+        /// The file.
+        file: PathBuf,
+        /// 1-based line of the error.
+        line: usize,
+        /// The parser's message.
+        message: String,
+    },
+    /// The thread pool of `--threads` cannot be built.
+    #[error("--threads {threads}: {message}")]
+    Threads {
+        /// The requested number of threads.
+        threads: usize,
+        /// Why it failed.
+        message: String,
+    },
+    /// A study of the facade's thesis module failed.
+    #[error(transparent)]
+    Thesis(#[from] pkm::thesis::ThesisError),
+    /// A kinematic computation failed (e.g. a path that leaves the workspace).
+    #[error(transparent)]
+    Kinematics(#[from] pkm::kinematics::KinematicsError),
+    /// A dynamic computation failed.
+    #[error(transparent)]
+    Dynamics(#[from] pkm::dynamics::DynamicsError),
+    /// A motor computation failed (e.g. an unknown motor name or a bad catalogue file).
+    #[error(transparent)]
+    Motors(#[from] pkm::motors::MotorsError),
+    /// The 3-PRR synthesis failed.
+    #[error(transparent)]
+    Design(#[from] pkm::design::DesignError),
+    /// The path placement study failed.
+    #[error(transparent)]
+    PathPlace(#[from] pkm::pathplace::PathPlaceError),
+    /// The report could not be written (e.g. the output folder is not empty).
+    #[error(transparent)]
+    Report(#[from] pkm::report::ReportError),
+    /// The JSON summary could not be written.
+    #[error("JSON summary: {0}")]
+    Json(#[from] serde_json::Error),
+}
+
+/// Result of the command's functions.
+pub type Result<T, E = CliError> = std::result::Result<T, E>;

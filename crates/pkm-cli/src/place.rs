@@ -1,0 +1,102 @@
+//! `pkm place FILE.toml`: the Orthoglide 3-axis path placement study of chapter 4 (Table 4.4
+//! for the user's rectangle widths, Table 4.6, the energy maps) with the user's budgets,
+//! through `pkm_pathplace::study`.
+
+use std::path::Path;
+
+use pkm::pathplace::study::{self, Progress, StudyBudget, StudyParams, StudyResults};
+use pkm::report::Report;
+use serde::Deserialize;
+
+use crate::config::{Checker, load};
+use crate::error::Result;
+use crate::progress;
+
+/// The file `pkm place` reads.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlaceConfig {
+    /// Rectangles and budgets.
+    pub study: PlaceStudyConfig,
+}
+
+/// Rectangles and budgets.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlaceStudyConfig {
+    /// Widths `W` (m) of the rectangles `W x 2W` (Table 4.4).
+    pub widths_m: Vec<f64>,
+    /// Starts of each multi-start local search.
+    pub starts: i64,
+    /// Evaluations of each local search.
+    pub evaluations_per_start: i64,
+    /// NSGA-III population (Table 4.6).
+    pub population: i64,
+    /// NSGA-III generations.
+    pub generations: i64,
+    /// Grid points per axis of the energy maps.
+    pub map_resolution: i64,
+}
+
+/// Maps the file onto [`StudyParams`].
+fn params(file: &Path, cfg: &PlaceConfig, seed: u64) -> Result<StudyParams> {
+    let c = Checker::new(file);
+    let s = &cfg.study;
+    Ok(StudyParams {
+        budget: StudyBudget {
+            starts: c.positive_int("study.starts", s.starts)?,
+            evaluations_per_start: c
+                .positive_int("study.evaluations_per_start", s.evaluations_per_start)?,
+            population: c.positive_int("study.population", s.population)?,
+            generations: c.positive_int("study.generations", s.generations)?,
+            map_resolution: c.positive_int("study.map_resolution", s.map_resolution)?,
+        },
+        seed,
+        widths: c.list("study.widths_m", &s.widths_m, |f, v| c.positive(f, v))?,
+    })
+}
+
+/// Runs the study of `params` with a progress bar per stage.
+pub fn placement(params: &StudyParams, show_progress: bool) -> Result<StudyResults> {
+    let bar = progress::bar(1, "path placement", show_progress);
+    let observer = |p: Progress| {
+        bar.set_message(format!("path placement: {:?}", p.stage));
+        bar.set_length(p.total as u64);
+        bar.set_position(p.done as u64);
+    };
+    let results = study::run(params, Some(&observer))?;
+    bar.finish_and_clear();
+    Ok(results)
+}
+
+/// The JSON summary of a placement study.
+#[must_use]
+pub fn summary(results: &StudyResults) -> serde_json::Value {
+    let rows: Vec<serde_json::Value> = results
+        .table_4_4
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "width_m": r.width,
+                "length_m": r.length,
+                "energy_min_j": r.energies.map(|e| e.0),
+                "energy_max_j": r.energies.map(|e| e.1),
+                "gain_percent": r.gain(),
+            })
+        })
+        .collect();
+    serde_json::json!({
+        "table_4_4": rows,
+        "pareto_placements": results.table_4_6.front.len(),
+    })
+}
+
+/// Result of `pkm place`: the report and the JSON summary.
+pub fn run(file: &Path, seed: u64, show_progress: bool) -> Result<(Report, serde_json::Value)> {
+    let cfg: PlaceConfig = load(file)?;
+    let results = placement(&params(file, &cfg, seed)?, show_progress)?;
+    let mut report = Report::new();
+    report.markdown = format!("# Path placement: {}\n\n", file.display());
+    report.append(study::report(&results)?)?;
+    Ok((report, summary(&results)))
+}
