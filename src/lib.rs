@@ -23,7 +23,7 @@
 //! * [`dynamics`]: **mature.** Virtual work = Lagrangian, power balance to 1e-9, wrist
 //!   Newton-Euler = virtual work to 1e-8, the 3-PRR masses of Table 2.4 within the rounding of
 //!   the printed radii; the Orthoglide inverse dynamics plus total and per-leg shaking forces at
-//!   one sample meets its target (< 2 us; about 0.5 us measured, one fused pass).
+//!   one sample meets its target (< 2 us; 0.58 us measured idle, one fused pass).
 //! * [`motors`]: **mature.** Table 3.12 within 0.1 %, the catalogue of Tables 3.7 and 3.13,
 //!   sizing checks, the electric energy model. The chapter-3 selection reaches the thesis'
 //!   choice (M3 with `eta = 4/3`) with eq. (3.22) as printed; eq. (3.22) lacks a factor
@@ -31,22 +31,22 @@
 //!   power (`docs/validation/motor_selection.md`).
 //! * [`moo`]: **mature in quality** (ZDT1 and DTLZ2 at pymoo's budgets meet the HV and IGD
 //!   bounds; runs are deterministic for a seed on any number of threads; checkpoints resume
-//!   exactly). **Open:** the one-core ZDT1 time (target 45 ms, about 70 ms CPU measured, 30
-//!   times faster than pymoo here); the hypervolume and sorting targets are met in CPU time
-//!   but not shown in wall time on the loaded machine (`docs/performance/moo.md`).
+//!   exactly); exact hypervolume in any dimension (4-D sweep, WFG beyond) and fast
+//!   non-dominated sorting meet their time targets. **Open:** the one-core ZDT1 time (target
+//!   45 ms, 69 ms measured idle, 12.5 times faster than pymoo's figure in the issue).
 //! * [`design`]: **working.** The 3-PRR study of problem (2.55) runs at the thesis' budget; its
 //!   front dominates the Table 2.4 designs under our model (hypervolume 3315 against 2094 kg m),
 //!   and every Pareto design stays feasible on a grid twice as fine. Our `R_w` of the Table 2.4
 //!   designs is within 4 % of the thesis' for II and III but 80 % above it for design I (the
-//!   thesis' home posture is unknown). **Open:** the time of one design evaluation (< 20 ms)
-//!   is met for design I only, and the thesis-budget run (< 60 s) is not shown on this machine
+//!   thesis' home posture is unknown). **Open:** one evaluation of the large designs takes
+//!   25 ms (target 20 ms) and the thesis-budget run 79 s (target 60 s) on an idle machine
 //!   (`docs/validation/design.md`, `docs/performance/design.md`).
-//! * [`pathplace`]: **working, illustrative numbers.** The chapter-4 placement problems run
-//!   (the mono-objective search and the 4-objective run meet their time targets), but the
-//!   motors' electric constants are not in the thesis (assumed), so energies can be compared
-//!   with Tables 4.4 and 4.6 only by ranking and ratio. **Open:** the time of one evaluation
-//!   (target 0.3 ms, about 0.5 ms measured on a loaded machine) and of a 41 x 41 x 19 map
-//!   (`docs/performance/pathplace.md`).
+//! * [`pathplace`]: **working, illustrative energies.** The chapter-4 placement problems run
+//!   and meet their search, 4-objective and map time targets; the shaking-force cells of Table
+//!   4.6 are reproduced to 0.4 %. The motors' electric constants are not in the thesis
+//!   (assumed), so energies compare with Tables 4.4 and 4.6 by ranking and ratio only.
+//!   **Open:** one evaluation takes 0.33 ms (target 0.3 ms); stiffness along the path and the
+//!   5-axis placement (`docs/performance/pathplace.md`, `docs/validation/pathplace.md`).
 //! * [`report`], [`thesis`] and the `pkm` command (crate `pkm-cli`): new; they assemble the
 //!   crates above into the reports of `pkm reproduce`.
 //!

@@ -118,12 +118,11 @@ where
         .and_then(|x| l.solve_lower_triangular(&x.transpose()))
         .ok_or_else(not_positive_definite)?;
     let a = DMatrix::from_fn(n, n, |i, j| 0.5 * (a[(i, j)] + a[(j, i)]));
-    let eigen = SymmetricEigen::try_new(a, f64::EPSILON, 0).ok_or(
-        StiffnessError::NotPositiveDefinite {
+    let eigen =
+        SymmetricEigen::try_new(a, f64::EPSILON, 0).ok_or(StiffnessError::NotPositiveDefinite {
             what: "reduced stiffness L^-1 K L^-T (eigensolver did not converge)",
             smallest: f64::NAN,
-        },
-    )?;
+        })?;
     // eigenpairs in increasing order of the eigenvalue
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&i, &j| eigen.eigenvalues[i].total_cmp(&eigen.eigenvalues[j]));
