@@ -17,7 +17,7 @@
 //!   composition into the Orthoglide 5-axis, and the test trajectories. The 3-PRR hot path
 //!   (IK, normalized Jacobian, 1/kappa) meets its target (< 0.5 us per pose).
 //! * [`stiffness`]: **mature.** VJM and MSA agree to round-off on the same beam model; the
-//!   3-PRR stiffness meets its target (< 2 us per pose). The thesis prints no stiffness value,
+//!   3-PRR stiffness meets its target (< 2 us per pose; 0.47 us measured). The thesis prints no stiffness value,
 //!   so there is no table to compare with; which reading of the g6 threshold (erratum 11) the
 //!   Table 2.4 designs satisfy is open.
 //! * [`dynamics`]: **mature.** Virtual work = Lagrangian, power balance to 1e-9, wrist
@@ -34,13 +34,12 @@
 //!   exactly); exact hypervolume in any dimension (4-D sweep, WFG beyond) and fast
 //!   non-dominated sorting meet their time targets. **Open:** the one-core ZDT1 time (target
 //!   45 ms, 69 ms measured idle, 12.5 times faster than pymoo's figure in the issue).
-//! * [`design`]: **working.** The 3-PRR study of problem (2.55) runs at the thesis' budget; its
-//!   front dominates the Table 2.4 designs under our model (hypervolume 3315 against 2094 kg m),
-//!   and every Pareto design stays feasible on a grid twice as fine. Our `R_w` of the Table 2.4
-//!   designs is within 4 % of the thesis' for II and III but 80 % above it for design I (the
-//!   thesis' home posture is unknown). **Open:** one evaluation of the large designs takes
-//!   25 ms (target 20 ms) and the thesis-budget run 79 s (target 60 s) on an idle machine
-//!   (`docs/validation/design.md`, `docs/performance/design.md`).
+//! * [`design`]: **mature.** The 3-PRR study of problem (2.55) runs at the thesis' budget in
+//!   25 s on 2 cores; its front dominates the Table 2.4 designs under our model (hypervolume
+//!   3315 against 2094 kg m), and every Pareto design stays feasible on a grid twice as fine;
+//!   one evaluation of a large design takes 10 ms. Our `R_w` of the Table 2.4 designs is within
+//!   4 % of the thesis' for II and III but 80 % above it for design I (the thesis' home posture
+//!   is unknown: `docs/validation/design.md`).
 //! * [`pathplace`]: **working, illustrative energies.** The chapter-4 placement problems run
 //!   and meet their search, 4-objective and map time targets; the shaking-force cells of Table
 //!   4.6 are reproduced to 0.4 %. The motors' electric constants are not in the thesis

@@ -6,7 +6,7 @@
 //! rotates it by `C_rr tau`, the platform being free to move in every other direction.
 //! They are allocation-free, so an optimizer can call them at every grid point.
 
-use nalgebra::{DMatrix, Matrix2, Matrix3, Matrix6, Vector6};
+use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
 use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
 use crate::vjm::smallest_relative_eigenvalue;
@@ -48,19 +48,70 @@ pub struct PlanarStiffness {
 
 /// The indices of (2.54) from a Cartesian stiffness matrix.
 ///
+/// Only five entries of `C = K^-1` are needed: with `K = L L^T` (Cholesky),
+/// `C_ij = (L^-1 e_i) . (L^-1 e_j)`, so four forward substitutions (columns x, y, z and
+/// rot_z of `L^-1`) replace the full inverse, on fixed-size arrays (this runs at every pose
+/// of a regular-workspace search).
+///
 /// # Errors
 /// As [`deflection`].
 pub fn planar_stiffness(k: &Matrix6<f64>) -> Result<PlanarStiffness> {
-    let c = compliance(k)?;
-    let c_xy = Matrix2::new(c[(0, 0)], c[(0, 1)], c[(1, 0)], c[(1, 1)]);
-    // largest eigenvalue of a symmetric 2x2 matrix, in closed form
-    let half_trace = 0.5 * c_xy.trace();
-    let radius = (0.25 * (c_xy[(0, 0)] - c_xy[(1, 1)]).powi(2) + c_xy[(0, 1)].powi(2)).sqrt();
-    Ok(PlanarStiffness {
-        k_xy_min: 1.0 / (half_trace + radius),
-        k_z: 1.0 / c[(2, 2)],
-        k_phi_z: 1.0 / c[(5, 5)],
-    })
+    ensure_finite("stiffness matrix", k.as_slice())?;
+    let l = cholesky6(k).ok_or_else(|| StiffnessError::NotPositiveDefinite {
+        what: "Cartesian stiffness",
+        smallest: smallest_relative_eigenvalue(&DMatrix::from_column_slice(6, 6, k.as_slice())),
+    })?;
+    let [y0, y1, y2, y5] = [0, 1, 2, 5].map(|j| inverse_column(&l, j));
+    let dot = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).map(|(u, v)| u * v).sum::<f64>();
+    Ok(PlanarStiffness::from_compliances(
+        [dot(&y0, &y0), dot(&y0, &y1), dot(&y1, &y1)],
+        dot(&y2, &y2),
+        dot(&y5, &y5),
+    ))
+}
+
+impl PlanarStiffness {
+    /// The indices from the compliance entries they need: `c_xy = [C_xx, C_xy, C_yy]`,
+    /// `C_zz` and `C_phiz,phiz`.
+    pub(crate) fn from_compliances(c_xy: [f64; 3], c_zz: f64, c_phi_phi: f64) -> Self {
+        let [c00, c01, c11] = c_xy;
+        // largest eigenvalue of the symmetric 2x2 block C_xy, in closed form
+        let half_trace = 0.5 * (c00 + c11);
+        let radius = (0.25 * (c00 - c11).powi(2) + c01.powi(2)).sqrt();
+        Self {
+            k_xy_min: 1.0 / (half_trace + radius),
+            k_z: 1.0 / c_zz,
+            k_phi_z: 1.0 / c_phi_phi,
+        }
+    }
+}
+
+/// The lower Cholesky factor `L` (`K = L L^T`, rows of the array) of the symmetric matrix `k`
+/// (its lower triangle is read), or `None` if `k` is not positive definite.
+fn cholesky6(k: &Matrix6<f64>) -> Option<[[f64; 6]; 6]> {
+    let mut l = [[0.0; 6]; 6];
+    for j in 0..6 {
+        let d = k[(j, j)] - (0..j).map(|p| l[j][p] * l[j][p]).sum::<f64>();
+        if !(d > 0.0) {
+            return None;
+        }
+        let pivot = d.sqrt();
+        l[j][j] = pivot;
+        for i in j + 1..6 {
+            l[i][j] = (k[(i, j)] - (0..j).map(|p| l[i][p] * l[j][p]).sum::<f64>()) / pivot;
+        }
+    }
+    Some(l)
+}
+
+/// Column `j` of `L^-1` by forward substitution (`L` lower triangular with a positive diagonal).
+fn inverse_column(l: &[[f64; 6]; 6], j: usize) -> [f64; 6] {
+    let mut y = [0.0; 6];
+    for i in j..6 {
+        let rhs = if i == j { 1.0 } else { 0.0 };
+        y[i] = (rhs - (j..i).map(|p| l[i][p] * y[p]).sum::<f64>()) / l[i][i];
+    }
+    y
 }
 
 /// Worst and best translational and rotational stiffness in 6-D (sec. 2.2.6).

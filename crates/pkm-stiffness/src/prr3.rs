@@ -4,7 +4,7 @@ use nalgebra::{DMatrix, Isometry3, Matrix2, Matrix3, Matrix6, Vector2, Vector3};
 use pkm_kinematics::{Mechanism, Prr3, Prr3Leg, Vector, WorkingMode};
 
 use crate::StiffnessModel;
-use crate::accuracy::{PlanarStiffness, planar_stiffness};
+use crate::accuracy::PlanarStiffness;
 use crate::beam::Beam;
 use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
 use crate::material::Material;
@@ -216,6 +216,22 @@ impl Prr3Stiffness {
     /// [`StiffnessError::NonFinite`] for non-finite inputs, [`StiffnessError::NotAssembled`] if
     /// `(x, q)` does not close the loops (use [`Prr3Stiffness::stiffness_at`] to solve them).
     pub fn stiffness(&self, x: &Vector<3>, q: &Vector<3>) -> Result<Matrix6<f64>> {
+        let (k_in, k_out) = self.blocks(x, q)?;
+        let mut k = Matrix6::zeros();
+        for (blocks, idx) in [(&k_in, IN_PLANE), (&k_out, OUT_OF_PLANE)] {
+            for r in 0..3 {
+                for s in 0..3 {
+                    k[(idx[r], idx[s])] = 0.5 * (blocks[(r, s)] + blocks[(s, r)]);
+                }
+            }
+        }
+        Ok(k)
+    }
+
+    /// The two decoupled blocks of [`Prr3Stiffness::stiffness`]: in-plane `(x, y, rot_z)` and
+    /// out-of-plane `(z, rot_x, rot_y)` (the mechanism is planar, so the Cartesian stiffness
+    /// couples no in-plane with any out-of-plane coordinate).
+    fn blocks(&self, x: &Vector<3>, q: &Vector<3>) -> Result<(Matrix3<f64>, Matrix3<f64>)> {
         let c = &self.constants;
         let r = c.link.length();
         let mut k_in = Matrix3::zeros();
@@ -231,27 +247,16 @@ impl Prr3Stiffness {
             k_in += line * line.transpose() / compliance;
             let s_out = carried_out_of_plane(&c.leg_out_of_plane, &b, &(-e * r))
                 + carried_out_of_plane(&c.link_out_of_plane, &(-e), &Vector2::zeros());
-            let chol = s_out
-                .cholesky()
-                .ok_or_else(|| StiffnessError::NotPositiveDefinite {
-                    what: "out-of-plane leg compliance",
-                    smallest: smallest_relative_eigenvalue(&DMatrix::from_column_slice(
-                        3,
-                        3,
-                        s_out.as_slice(),
-                    )),
-                })?;
-            k_out += chol.inverse();
+            k_out += spd_inverse_3(&s_out).ok_or_else(|| StiffnessError::NotPositiveDefinite {
+                what: "out-of-plane leg compliance",
+                smallest: smallest_relative_eigenvalue(&DMatrix::from_column_slice(
+                    3,
+                    3,
+                    s_out.as_slice(),
+                )),
+            })?;
         }
-        let mut k = Matrix6::zeros();
-        for (blocks, idx) in [(&k_in, IN_PLANE), (&k_out, OUT_OF_PLANE)] {
-            for r in 0..3 {
-                for s in 0..3 {
-                    k[(idx[r], idx[s])] = 0.5 * (blocks[(r, s)] + blocks[(s, r)]);
-                }
-            }
-        }
-        Ok(k)
+        Ok((k_in, k_out))
     }
 
     /// [`Prr3Stiffness::stiffness`] at the pose `x` in working mode `mode` (inverse
@@ -270,8 +275,23 @@ impl Prr3Stiffness {
     /// # Errors
     /// As [`Prr3Stiffness::stiffness`], and [`StiffnessError::NotPositiveDefinite`] at a
     /// parallel singularity.
+    ///
+    /// Equal to `planar_stiffness(&self.stiffness(x, q)?)`, computed on the two decoupled 3x3
+    /// blocks in closed form (this runs at every pose of a regular-workspace search).
     pub fn planar_stiffness(&self, x: &Vector<3>, q: &Vector<3>) -> Result<PlanarStiffness> {
-        planar_stiffness(&self.stiffness(x, q)?)
+        let (k_in, k_out) = self.blocks(x, q)?;
+        let singular = |k: &Matrix3<f64>| StiffnessError::NotPositiveDefinite {
+            what: "Cartesian stiffness",
+            smallest: smallest_relative_eigenvalue(&DMatrix::from_column_slice(3, 3, k.as_slice())),
+        };
+        // in-plane compliance (x, y, rot_z) and out-of-plane compliance (z, rot_x, rot_y)
+        let c_in = spd_inverse_3(&k_in).ok_or_else(|| singular(&k_in))?;
+        let c_out = spd_inverse_3(&k_out).ok_or_else(|| singular(&k_out))?;
+        Ok(PlanarStiffness::from_compliances(
+            [c_in[(0, 0)], c_in[(0, 1)], c_in[(1, 1)]],
+            c_out[(0, 0)],
+            c_in[(2, 2)],
+        ))
     }
 
     /// [`Prr3Stiffness::planar_stiffness`] at the pose `x` in working mode `mode`.
@@ -279,7 +299,8 @@ impl Prr3Stiffness {
     /// # Errors
     /// As [`Prr3Stiffness::stiffness_at`] and [`crate::planar_stiffness`].
     pub fn planar_stiffness_at(&self, x: &Vector<3>, mode: WorkingMode) -> Result<PlanarStiffness> {
-        planar_stiffness(&self.stiffness_at(x, mode)?)
+        let q = self.spec.robot.inverse_kinematics(x, mode)?;
+        self.planar_stiffness(x, &q)
     }
 
     /// The virtual-joint model of the chain (2.32) of every leg at `(x, q)`:
@@ -381,6 +402,20 @@ impl StiffnessModel<3> for Prr3Stiffness {
 /// Out-of-plane compliance `(z, rot_x, rot_y)` at `P` of a spring whose local `x` axis is
 /// `u` (in the plane) and whose origin is at `P - d`: `J C J^T`, where a local rotation
 /// `w` moves `P` by `(w x d)_z` out of the plane.
+/// The inverse of a symmetric 3x3 matrix (its symmetric part) by the adjugate, or `None`
+/// unless it is positive definite (leading principal minors > 0, Sylvester's criterion).
+fn spd_inverse_3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+    let s = |i: usize, j: usize| 0.5 * (m[(i, j)] + m[(j, i)]);
+    let (a, b, c, d, e, f) = (s(0, 0), s(0, 1), s(0, 2), s(1, 1), s(1, 2), s(2, 2));
+    let (c00, c01, c02) = (d * f - e * e, c * e - b * f, b * e - c * d);
+    let det = a * c00 + b * c01 + c * c02;
+    if !(a > 0.0 && a * d - b * b > 0.0 && det > 0.0) {
+        return None;
+    }
+    let (c11, c12, c22) = (a * f - c * c, b * c - a * e, a * d - b * b);
+    Some(Matrix3::new(c00, c01, c02, c01, c11, c12, c02, c12, c22) / det)
+}
+
 fn carried_out_of_plane(local: &Matrix3<f64>, u: &Vector2<f64>, d: &Vector2<f64>) -> Matrix3<f64> {
     let rot = Matrix2::new(u.x, -u.y, u.y, u.x);
     let lever = nalgebra::RowVector2::new(d.y, -d.x) * rot;

@@ -37,6 +37,30 @@ fn actuators() -> impl Strategy<Value = ActuatorStiffness> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(48))]
 
+    /// The closed-form indices on the two 3x3 blocks equal the generic indices of the 6x6
+    /// matrix (Cholesky of the full matrix), and the MSA matrix really is block-decoupled.
+    #[test]
+    fn block_indices_equal_the_generic_indices(
+        px in -0.1f64..0.1, py in -0.1f64..0.1, phi in 0.4f64..1.0,
+        mode in 0u32..8, actuator in actuators(),
+    ) {
+        let m = model(actuator);
+        let x = Vector3::new(px, py, phi);
+        let q = m.robot().inverse_kinematics(&x, WorkingMode(mode));
+        prop_assume!(q.is_ok());
+        let q = q.unwrap();
+        let fast = m.planar_stiffness(&x, &q).unwrap();
+        let generic = pkm_stiffness::planar_stiffness(&m.stiffness(&x, &q).unwrap()).unwrap();
+        for (a, b) in [(fast.k_xy_min, generic.k_xy_min), (fast.k_z, generic.k_z), (fast.k_phi_z, generic.k_phi_z)] {
+            prop_assert!((a / b - 1.0).abs() < 1e-10, "{a} vs {b}");
+        }
+        let (frame, platform) = m.msa_structure(&x, &q).unwrap();
+        let msa = frame.condensed_stiffness(platform).unwrap();
+        for (i, j) in [0usize, 1, 5].iter().flat_map(|&i| [2usize, 3, 4].map(|j| (i, j))) {
+            prop_assert!(msa[(i, j)].abs() <= 1e-9 * msa.amax(), "K[{i}][{j}] = {}", msa[(i, j)]);
+        }
+    }
+
     /// Issue check: VJM and MSA give the same matrix (relative 1e-6, Frobenius), and so does the
     /// closed-form fast path; the matrix is symmetric positive semi-definite.
     #[test]
