@@ -92,7 +92,7 @@ fn cholesky6(k: &Matrix6<f64>) -> Option<[[f64; 6]; 6]> {
     let mut l = [[0.0; 6]; 6];
     for j in 0..6 {
         let d = k[(j, j)] - (0..j).map(|p| l[j][p] * l[j][p]).sum::<f64>();
-        if !(d > 0.0) {
+        if d.is_nan() || d <= 0.0 {
             return None;
         }
         let pivot = d.sqrt();
