@@ -44,7 +44,7 @@
 //!   and meet their search, 4-objective and map time targets; the shaking-force cells of Table
 //!   4.6 are reproduced to 0.4 %. The motors' electric constants are not in the thesis
 //!   (assumed), so energies compare with Tables 4.4 and 4.6 by ranking and ratio only.
-//!   **Open:** one evaluation takes 0.33 ms (target 0.3 ms); stiffness along the path and the
+//!   **Open:** one evaluation takes 0.31 ms (target 0.3 ms); stiffness along the path and the
 //!   5-axis placement (`docs/performance/pathplace.md`, `docs/validation/pathplace.md`).
 //! * [`report`], [`thesis`] and the `pkm` command (crate `pkm-cli`): new; they assemble the
 //!   crates above into the reports of `pkm reproduce`.

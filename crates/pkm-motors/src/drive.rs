@@ -220,15 +220,13 @@ impl DriveChain {
     /// # Errors
     /// [`crate::MotorsError::NonFinite`] for a NaN or infinite input.
     pub fn motor_state(&self, xdot: f64, xddot: f64, force: f64) -> Result<MotorState> {
-        ensure_finite(
-            "motor_state input (velocity, acceleration, force)",
-            &[xdot, xddot, force],
-        )?;
-        Ok(self.coefficients().motor_state(xdot, xddot, force))
+        self.motor_map().motor_state(xdot, xddot, force)
     }
 
-    /// The constants of the per-sample map, computed once per duty cycle.
-    fn coefficients(&self) -> Coefficients {
+    /// The per-sample map of [`DriveChain::motor_state`] with its constants computed once, for
+    /// loops over many samples (a duty cycle, a placed path).
+    #[must_use]
+    pub fn motor_map(&self) -> MotorMap {
         let (e_s, friction) = match &self.actuator {
             Actuator::Linear(screw) => (screw.efficiency(), screw.friction_torque()),
             Actuator::Rotary { .. } => (1.0, 0.0),
@@ -239,7 +237,7 @@ impl DriveChain {
             InertiaReflection::ThesisEq322 => (self.actuator_inertia(), 0.0),
             InertiaReflection::InForce => (0.0, 0.0),
         };
-        Coefficients {
+        MotorMap {
             k,
             v: self.stage_factor(),
             eta: self.transmission.ratio(),
@@ -265,14 +263,14 @@ impl DriveChain {
             actuator_power: Vec::with_capacity(n),
             motor_power: Vec::with_capacity(n),
         };
-        let coef = self.coefficients();
+        let coef = self.motor_map();
         for ((&xd, &xdd), &f) in cycle
             .velocity()
             .iter()
             .zip(cycle.acceleration())
             .zip(cycle.force())
         {
-            let s = coef.motor_state(xd, xdd, f);
+            let s = coef.state(xd, xdd, f);
             d.speed.push(s.speed);
             d.acceleration.push(s.acceleration);
             d.torque.push(s.torque);
@@ -331,8 +329,10 @@ impl TryFrom<RawDriveChain> for DriveChain {
     }
 }
 
-/// Constants of [`DriveChain::motor_state`] (see the model in [`DriveChain`]'s doc).
-struct Coefficients {
+/// The per-sample map of [`DriveChain::motor_state`] with the drive's constants computed
+/// once ([`DriveChain::motor_map`]; see the model in [`DriveChain`]'s doc).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotorMap {
     /// Motor speed per actuator speed.
     k: f64,
     /// Screw (or output) speed per actuator speed.
@@ -353,8 +353,21 @@ struct Coefficients {
     actuator_inertia: f64,
 }
 
-impl Coefficients {
-    fn motor_state(&self, xdot: f64, xddot: f64, force: f64) -> MotorState {
+impl MotorMap {
+    /// [`DriveChain::motor_state`] of the drive this map was made from.
+    ///
+    /// # Errors
+    /// [`crate::MotorsError::NonFinite`] for a NaN or infinite input.
+    pub fn motor_state(&self, xdot: f64, xddot: f64, force: f64) -> Result<MotorState> {
+        ensure_finite(
+            "motor_state input (velocity, acceleration, force)",
+            &[xdot, xddot, force],
+        )?;
+        Ok(self.state(xdot, xddot, force))
+    }
+
+    /// The map for inputs known to be finite.
+    fn state(&self, xdot: f64, xddot: f64, force: f64) -> MotorState {
         let load = force + self.force_inertia * xddot;
         let screw_load = if load * xdot >= 0.0 {
             load / (self.v * self.e_s)

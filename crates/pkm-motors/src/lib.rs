@@ -61,7 +61,7 @@ pub mod transmission;
 
 pub use ball_screw::{BallScrew, BallScrewSpec};
 pub use catalogue::{Catalogue, Entry};
-pub use drive::{Actuator, DriveChain, InertiaReflection, MotorDemand, MotorState};
+pub use drive::{Actuator, DriveChain, InertiaReflection, MotorDemand, MotorMap, MotorState};
 pub use duty_cycle::DutyCycle;
 pub use electric::{EnergyBreakdown, PowerTerms, Regeneration};
 pub use error::{MotorsError, Result};

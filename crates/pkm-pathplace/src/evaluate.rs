@@ -8,7 +8,7 @@ use pkm_kinematics::indices::inverse_condition_number;
 use pkm_kinematics::trajectory::PathPlacement;
 use pkm_kinematics::{KinematicsError, Mechanism, WorkingMode};
 use pkm_motors::electric::energy;
-use pkm_motors::{DriveChain, EnergyBreakdown, Regeneration};
+use pkm_motors::{DriveChain, EnergyBreakdown, MotorMap, Regeneration};
 
 use crate::error::{PathPlaceError, Result};
 use crate::model::{ActuatorLimits, CuttingLoad, PlacementDynamics};
@@ -247,6 +247,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         let mut previous_power: Option<(f64, f64)> = None;
         let axis =
             placement.vector_to_base(&self.cutting.map_or_else(Vector3::z, |c| c.tool_axis()));
+        let motors: [MotorMap; 3] = std::array::from_fn(|i| self.drives[i].motor_map());
         for (k, s) in states.iter().enumerate() {
             let state = self.motion_state(&placement, k)?;
             if self.conditioning {
@@ -270,7 +271,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             let mut power = 0.0;
             for i in 0..3 {
                 let (qd, f) = (state.qdot()[i], sample.actuator_forces[i]);
-                let m = self.drives[i].motor_state(qd, state.qddot()[i], f)?;
+                let m = motors[i].motor_state(qd, state.qddot()[i], f)?;
                 torque[i].push(m.torque);
                 speed[i].push(m.speed);
                 acc.add_joint(i, state.q()[i], qd, m.torque);
