@@ -161,12 +161,7 @@ impl Mechanism<3> for Rpr3 {
         mode: WorkingMode,
     ) -> Result<Vector<3>, KinematicsError> {
         ensure_finite("pose", x.as_slice())?;
-        if mode.0 != 0 {
-            return Err(KinematicsError::InvalidMode {
-                mode: mode.0,
-                count: 1,
-            });
-        }
+        self.check_mode(mode)?;
         let w = self.leg_vectors(x);
         Ok(Vector3::new(w[0].norm(), w[1].norm(), w[2].norm()))
     }

@@ -27,12 +27,20 @@ pub fn inverse_condition_number<const N: usize>(j: &Matrix<N>) -> f64 {
         return 0.0;
     }
     let (max, min) = if N == 3 {
-        // closed-form eigenvalues of J^T J: about 3 times faster than the Jacobi SVD, with
-        // an absolute error of a few ulps of sigma_max^2, i.e. an error of order
-        // 1e-16 / (1/kappa) on the result
+        // closed-form eigenvalues of J^T J: several times faster than the Jacobi SVD. The
+        // two largest are accurate to a few ulps of sigma_max^2; the smallest one is not (its
+        // absolute error is of that size too, i.e. an error growing like kappa on the
+        // result), so sigma_min comes from |det J| = sigma_1 sigma_2 sigma_3 instead, which
+        // keeps the error of order 1e-16 while sigma_2 is not small as well
         let j3 = Matrix::<3>::from_fn(|r, c| j[(r, c)]);
         let eig = symmetric_eigenvalues_3(&(j3.transpose() * j3));
-        (eig[0].max(0.0).sqrt(), eig[2].max(0.0).sqrt())
+        let top_two = (eig[0] * eig[1]).max(0.0).sqrt();
+        let min = if top_two > 0.0 {
+            j3.determinant().abs() / top_two
+        } else {
+            0.0
+        };
+        (eig[0].max(0.0).sqrt(), min)
     } else {
         let sv = singular_values(j);
         (sv[0], sv[N - 1])

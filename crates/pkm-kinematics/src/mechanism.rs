@@ -141,6 +141,22 @@ pub trait Mechanism<const N: usize>: Send + Sync {
     /// Number of working modes (inverse kinematics branches).
     fn working_mode_count(&self) -> u32;
 
+    /// `Ok` if `mode` is one of this mechanism's working modes.
+    ///
+    /// # Errors
+    /// [`KinematicsError::InvalidMode`] otherwise.
+    fn check_mode(&self, mode: WorkingMode) -> Result<()> {
+        let count = self.working_mode_count();
+        if mode.0 < count {
+            Ok(())
+        } else {
+            Err(KinematicsError::InvalidMode {
+                mode: mode.0,
+                count,
+            })
+        }
+    }
+
     /// Inverse kinematics: the joint positions that place the platform at `x` in working mode
     /// `mode`. Joint limits are not checked here (see
     /// [`inverse_kinematics_within_limits`](Self::inverse_kinematics_within_limits)).

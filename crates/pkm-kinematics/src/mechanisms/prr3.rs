@@ -372,12 +372,7 @@ impl Mechanism<3> for Prr3 {
     /// Closed-form inverse kinematics: the root of each leg's quadratic selected by `mode`.
     fn inverse_kinematics(&self, x: &Vector<3>, mode: WorkingMode) -> Result<Vector<3>> {
         ensure_finite("pose", x.as_slice())?;
-        if mode.0 >= 8 {
-            return Err(KinematicsError::InvalidMode {
-                mode: mode.0,
-                count: 8,
-            });
-        }
+        self.check_mode(mode)?;
         let ws = self.ws(x);
         let l2 = self.bar_length() * self.bar_length();
         let mut q = Vector::<3>::zeros();

@@ -346,12 +346,7 @@ impl Mechanism<3> for Orthoglide {
     /// Eq. (3.19), with the sign of each root chosen by the working mode.
     fn inverse_kinematics(&self, x: &Vector<3>, mode: WorkingMode) -> Result<Vector<3>> {
         ensure_finite("pose", x.as_slice())?;
-        if mode.0 >= 8 {
-            return Err(KinematicsError::InvalidMode {
-                mode: mode.0,
-                count: 8,
-            });
-        }
+        self.check_mode(mode)?;
         let l2 = self.link_length * self.link_length;
         let mut rho = Vector::<3>::zeros();
         for leg in 0..3 {
@@ -437,18 +432,10 @@ impl Mechanism<3> for Orthoglide {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
         ensure_finite("operational velocity", xdot.as_slice())?;
-        let mut qdot = Vector::<3>::zeros();
-        for i in 0..3 {
-            let pivot = x[i] - q[i];
-            if pivot == 0.0 {
-                return Err(KinematicsError::Singular {
-                    kind: Singularity::Serial,
-                    inverse_condition: 0.0,
-                });
-            }
-            qdot[i] = (x - Self::axis(i) * q[i]).dot(xdot) / pivot;
-        }
-        Ok(qdot)
+        let pivots = Self::pivots(x, q)?;
+        Ok(Vector::<3>::from_fn(|i, _| {
+            (x - Self::axis(i) * q[i]).dot(xdot) / pivots[i]
+        }))
     }
 
     /// Analytic: differentiating `|p - rho_i e_i|^2 = L^2` twice gives
@@ -479,18 +466,25 @@ impl Orthoglide {
         qdot: &Vector<3>,
         xddot: &Vector<3>,
     ) -> Result<Vector<3>> {
-        let mut qddot = Vector::<3>::zeros();
-        for i in 0..3 {
+        let pivots = Self::pivots(x, q)?;
+        Ok(Vector::<3>::from_fn(|i, _| {
             let e = Self::axis(i);
-            let pivot = x[i] - q[i];
-            if pivot == 0.0 {
-                return Err(KinematicsError::Singular {
-                    kind: Singularity::Serial,
-                    inverse_condition: 0.0,
-                });
-            }
-            qddot[i] = ((x - e * q[i]).dot(xddot) + (xdot - e * qdot[i]).norm_squared()) / pivot;
+            ((x - e * q[i]).dot(xddot) + (xdot - e * qdot[i]).norm_squared()) / pivots[i]
+        }))
+    }
+
+    /// The diagonal of `B` (3.19), `p_i - rho_i`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`] (serial) where one of them is zero.
+    fn pivots(x: &Vector<3>, q: &Vector<3>) -> Result<Vector<3>> {
+        let pivots = x - q;
+        if pivots.iter().any(|&p| p == 0.0) {
+            return Err(KinematicsError::Singular {
+                kind: Singularity::Serial,
+                inverse_condition: 0.0,
+            });
         }
-        Ok(qddot)
+        Ok(pivots)
     }
 }

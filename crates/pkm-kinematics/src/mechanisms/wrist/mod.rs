@@ -294,17 +294,6 @@ impl SphericalWrist {
         self.chains[chain].thesis_sign * flip
     }
 
-    fn check_mode(&self, mode: WorkingMode) -> Result<()> {
-        if mode.0 < self.working_mode_count() {
-            Ok(())
-        } else {
-            Err(KinematicsError::InvalidMode {
-                mode: mode.0,
-                count: self.working_mode_count(),
-            })
-        }
-    }
-
     /// Inverse kinematics for a tool direction `v` in `R_1` (any non-zero length; it is
     /// normalized): the actuated angles `(theta_1, theta_2)` (rad) of working mode `mode`
     /// (Tables 3.4-3.5).
