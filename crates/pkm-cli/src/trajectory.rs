@@ -237,10 +237,12 @@ pub fn run(file: &Path) -> Result<(Report, serde_json::Value)> {
         .collect();
     let mode = WorkingMode(cfg.working_mode);
     let joints = joint_profile(robot, &states, mode)?;
+    // the joint motion is already known: no second inverse kinematics per sample
     let forces = states
         .iter()
-        .map(|s| {
-            let state = MotionState::from_operational(robot, s.x, s.xdot, s.xddot, mode)?;
+        .zip(&joints.samples)
+        .map(|(s, j)| {
+            let state = MotionState::new(s.x, s.xdot, s.xddot, j.q, j.qdot, j.qddot)?;
             Ok(dynamics.actuator_forces(&state, &[])?)
         })
         .collect::<Result<Vec<_>>>()?;
