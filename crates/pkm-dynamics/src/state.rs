@@ -54,7 +54,7 @@ impl<const N: usize> MotionState<N> {
 
     /// The state of `mechanism` at the operational position, velocity and acceleration
     /// `(x, xdot, xddot)` in working mode `mode`: `q` by inverse kinematics, `qdot` and `qddot`
-    /// by [`Mechanism::joint_rates`] and [`Mechanism::joint_accelerations`].
+    /// by [`Mechanism::joint_rates`] and [`Mechanism::joint_accelerations_at_rates`].
     ///
     /// # Errors
     /// Those of the three kinematic models, wrapped in
@@ -68,7 +68,7 @@ impl<const N: usize> MotionState<N> {
     ) -> Result<Self> {
         let q = mechanism.inverse_kinematics(&x, mode)?;
         let qdot = mechanism.joint_rates(&x, &q, &xdot)?;
-        let qddot = mechanism.joint_accelerations(&x, &q, &xdot, &xddot)?;
+        let qddot = mechanism.joint_accelerations_at_rates(&x, &q, &xdot, &qdot, &xddot)?;
         Self::new(x, xdot, xddot, q, qdot, qddot)
     }
 

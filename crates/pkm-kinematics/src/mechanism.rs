@@ -241,17 +241,14 @@ pub trait Mechanism<const N: usize>: Send + Sync {
         })
     }
 
-    /// Joint accelerations for the operational acceleration `xddot`, from the time derivative
-    /// of the velocity model: `B qddot = A xddot + Adot xdot - Bdot qdot`.
-    ///
-    /// The default obtains `Adot` and `Bdot` by a central finite difference of
-    /// [`jacobians`](Self::jacobians) along the direction of motion `(xdot, qdot)`: it needs
-    /// no working mode and is accurate to `O(h^2)` with a step `h` chosen from the
-    /// characteristic length (relative error about 1e-9). A mechanism with an analytic
-    /// acceleration model overrides it.
+    /// Joint accelerations for the operational acceleration `xddot`: the joint rates by
+    /// [`joint_rates`](Self::joint_rates), then
+    /// [`joint_accelerations_at_rates`](Self::joint_accelerations_at_rates). Callers that
+    /// already hold the rates call the latter directly.
     ///
     /// # Errors
-    /// Those of [`joint_rates`](Self::joint_rates).
+    /// Those of [`joint_rates`](Self::joint_rates) and
+    /// [`joint_accelerations_at_rates`](Self::joint_accelerations_at_rates).
     fn joint_accelerations(
         &self,
         x: &Vector<N>,
@@ -259,8 +256,33 @@ pub trait Mechanism<const N: usize>: Send + Sync {
         xdot: &Vector<N>,
         xddot: &Vector<N>,
     ) -> Result<Vector<N>> {
-        ensure_finite("operational acceleration", xddot.as_slice())?;
         let qdot = self.joint_rates(x, q, xdot)?;
+        self.joint_accelerations_at_rates(x, q, xdot, &qdot, xddot)
+    }
+
+    /// Joint accelerations for the operational acceleration `xddot` at the joint rates
+    /// `qdot = J xdot`, from the time derivative of the velocity model:
+    /// `B qddot = A xddot + Adot xdot - Bdot qdot`.
+    ///
+    /// The default obtains `Adot` and `Bdot` by a central finite difference of
+    /// [`jacobians`](Self::jacobians) along the direction of motion `(xdot, qdot)`: it needs
+    /// no working mode and is accurate to `O(h^2)` with a step `h` chosen from the
+    /// characteristic length (relative error about 1e-9). A mechanism with an analytic
+    /// acceleration model overrides this method (not
+    /// [`joint_accelerations`](Self::joint_accelerations)).
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`] and [`KinematicsError::Singular`] (serial).
+    fn joint_accelerations_at_rates(
+        &self,
+        x: &Vector<N>,
+        q: &Vector<N>,
+        xdot: &Vector<N>,
+        qdot: &Vector<N>,
+        xddot: &Vector<N>,
+    ) -> Result<Vector<N>> {
+        ensure_finite("operational acceleration", xddot.as_slice())?;
+        ensure_finite("joint rate", qdot.as_slice())?;
         let jac = self.jacobians(x, q)?;
         let speed = motion_scale(
             xdot,

@@ -302,7 +302,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         let q = robot.inverse_kinematics(&s.x, self.mode).map_err(at)?;
         let qdot = robot.joint_rates(&s.x, &q, &s.xdot).map_err(at)?;
         let qddot = robot
-            .joint_accelerations(&s.x, &q, &s.xdot, &s.xddot)
+            .joint_accelerations_at_rates(&s.x, &q, &s.xdot, &qdot, &s.xddot)
             .map_err(at)?;
         Ok(MotionState::new(s.x, s.xdot, s.xddot, q, qdot, qddot)?)
     }

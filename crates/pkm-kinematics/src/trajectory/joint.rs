@@ -107,10 +107,17 @@ where
     M: Mechanism<N> + ?Sized,
 {
     let q = mechanism.inverse_kinematics_within_limits(&state.x, mode)?;
+    let qdot = mechanism.joint_rates(&state.x, &q, &state.xdot)?;
     Ok(JointSample {
         time: state.time,
         q,
-        qdot: mechanism.joint_rates(&state.x, &q, &state.xdot)?,
-        qddot: mechanism.joint_accelerations(&state.x, &q, &state.xdot, &state.xddot)?,
+        qdot,
+        qddot: mechanism.joint_accelerations_at_rates(
+            &state.x,
+            &q,
+            &state.xdot,
+            &qdot,
+            &state.xddot,
+        )?,
     })
 }

@@ -150,7 +150,7 @@ impl Orthoglide {
         ensure_finite("operational acceleration", pddot.as_slice())?;
         let rho = self.inverse_kinematics(p, mode)?;
         let rhodot = self.joint_rates(p, &rho, pdot)?;
-        let rhoddot = self.accelerations_at_rates(p, &rho, pdot, &rhodot, pddot)?;
+        let rhoddot = self.joint_accelerations_at_rates(p, &rho, pdot, &rhodot, pddot)?;
         self.leg_kinematics_at_joints((p, pdot, pddot), (&rho, &rhodot, &rhoddot))
     }
 

@@ -440,25 +440,7 @@ impl Mechanism<3> for Orthoglide {
 
     /// Analytic: differentiating `|p - rho_i e_i|^2 = L^2` twice gives
     /// `(p_i - rho_i) rhoddot_i = (p - B_i) . pddot + |pdot - rhodot_i e_i|^2`.
-    fn joint_accelerations(
-        &self,
-        x: &Vector<3>,
-        q: &Vector<3>,
-        xdot: &Vector<3>,
-        xddot: &Vector<3>,
-    ) -> Result<Vector<3>> {
-        ensure_finite("operational acceleration", xddot.as_slice())?;
-        let qdot = self.joint_rates(x, q, xdot)?;
-        self.accelerations_at_rates(x, q, xdot, &qdot, xddot)
-    }
-}
-
-impl Orthoglide {
-    /// [`Mechanism::joint_accelerations`] with the joint rates `qdot` already known.
-    ///
-    /// # Errors
-    /// [`KinematicsError::Singular`] (serial) where `p_i = rho_i`.
-    fn accelerations_at_rates(
+    fn joint_accelerations_at_rates(
         &self,
         x: &Vector<3>,
         q: &Vector<3>,
@@ -466,13 +448,24 @@ impl Orthoglide {
         qdot: &Vector<3>,
         xddot: &Vector<3>,
     ) -> Result<Vector<3>> {
+        for (name, v) in [
+            ("pose", x),
+            ("joint position", q),
+            ("operational velocity", xdot),
+            ("joint rate", qdot),
+            ("operational acceleration", xddot),
+        ] {
+            ensure_finite(name, v.as_slice())?;
+        }
         let pivots = Self::pivots(x, q)?;
         Ok(Vector::<3>::from_fn(|i, _| {
             let e = Self::axis(i);
             ((x - e * q[i]).dot(xddot) + (xdot - e * qdot[i]).norm_squared()) / pivots[i]
         }))
     }
+}
 
+impl Orthoglide {
     /// The diagonal of `B` (3.19), `p_i - rho_i`.
     ///
     /// # Errors

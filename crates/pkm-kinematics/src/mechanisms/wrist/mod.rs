@@ -452,12 +452,13 @@ impl Mechanism<2> for SphericalWrist {
     }
 
     /// Analytic accelerations from the second derivative of the loop closure (see
-    /// [`SphericalWrist::motion_of_direction`]).
-    fn joint_accelerations(
+    /// [`SphericalWrist::motion_of_direction`]); the rates are not needed.
+    fn joint_accelerations_at_rates(
         &self,
         x: &Vector<2>,
         q: &Vector<2>,
         xdot: &Vector<2>,
+        _qdot: &Vector<2>,
         xddot: &Vector<2>,
     ) -> Result<Vector<2>> {
         ensure_finite("joint position", q.as_slice())?;
