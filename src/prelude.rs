@@ -40,4 +40,4 @@ pub use pkm_moo::{
 
 pub use pkm_design::{Assessment, DesignError, DesignFamily, ObjectiveSpec, Sense, Synthesis};
 
-pub use pkm_pathplace::{PathPlaceError, PlacementDynamics};
+pub use pkm_pathplace::{PathPlaceError, Placement, PlacementDynamics};

@@ -1,15 +1,22 @@
 //! Benchmarks of path placement: one evaluation of the 0.03 m x 0.06 m rectangle at 0.66 m/s
 //! sampled at 1 kHz (target < 0.3 ms), against the bare inverse dynamics along the same
-//! samples as a baseline; the mono-objective search, a 41 x 41 map and the 4-objective run.
+//! samples as a baseline; one 5-axis evaluation against its arm's part; the mono-objective
+//! search, a 41 x 41 map and the 4-objective run.
 
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pkm_dynamics::{BodyKinematics, InverseDynamics, MotionState, OrthoglideDynamics};
 use pkm_kinematics::WorkingMode;
+use pkm_kinematics::na::Vector3;
+use pkm_kinematics::trajectory::TrajectoryII;
 use pkm_moo::LocalOptions;
-use pkm_pathplace::orthoglide::{FEED_RATE, orthoglide_3axis_rectangle};
-use pkm_pathplace::{Bound, Objective, PlacementVariables, Sense, place_mono, place_multi, scan};
+use pkm_pathplace::orthoglide::{
+    FEED_RATE, SAMPLING_STEP, orthoglide_3axis_rectangle, orthoglide_5axis_problem,
+};
+use pkm_pathplace::{
+    Bound, Objective, Placement, PlacementVariables, Sense, ToolPath, place_mono, place_multi, scan,
+};
 
 fn evaluation(c: &mut Criterion) {
     let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
@@ -37,6 +44,26 @@ fn evaluation(c: &mut Criterion) {
             }
             black_box(sum)
         })
+    });
+    group.finish();
+}
+
+/// One 5-axis evaluation (Traj-II, 0.05 m, 30 deg, 0.3 m/s, 1 kHz: 1049 samples, tool 0.08 m)
+/// on the Orthoglide 5-axis, against its arm's part alone (the 3-axis pipeline on the
+/// wrist-centre path) as the baseline.
+fn five_axis(c: &mut Criterion) {
+    let trajectory = TrajectoryII::new(Vector3::zeros(), 0.05, 30f64.to_radians(), 0.3).unwrap();
+    let tool = ToolPath::from_trajectory(&trajectory, SAMPLING_STEP).unwrap();
+    let problem = orthoglide_5axis_problem(tool, 0.08).unwrap();
+    let placement = [0.02, -0.03, -0.05, 0.3, 0.0, 0.0];
+    let mut group = c.benchmark_group("five_axis_evaluation");
+    group.sample_size(20);
+    group.bench_function("traj_ii_1kHz", |b| {
+        b.iter(|| Placement::evaluate(&problem, black_box(&placement)).unwrap())
+    });
+    let arm = problem.arm();
+    group.bench_function("baseline_arm_only", |b| {
+        b.iter(|| arm.evaluate(black_box(&placement)).unwrap())
     });
     group.finish();
 }
@@ -79,5 +106,5 @@ fn searches(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, evaluation, searches);
+criterion_group!(benches, evaluation, five_axis, searches);
 criterion_main!(benches);

@@ -44,6 +44,17 @@ pub enum PathPlaceError {
         /// Its time (s).
         time: f64,
     },
+    /// The orienter (wrist) model of a 5-axis problem failed at a sample, e.g. a tool
+    /// direction it cannot reach or a singular posture.
+    #[error("orienter at sample {sample} (t = {time} s): {source}")]
+    Orienter {
+        /// Index of the sample.
+        sample: usize,
+        /// Its time (s).
+        time: f64,
+        /// The orienter model's error.
+        source: DynamicsError,
+    },
     /// A CSV file of path points could not be read.
     #[error("CSV path, record {record}: {reason}")]
     Csv {

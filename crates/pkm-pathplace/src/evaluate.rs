@@ -7,7 +7,6 @@ use pkm_dynamics::{ExternalWrench, MotionState, cutting_wrench};
 use pkm_kinematics::indices::inverse_condition_number;
 use pkm_kinematics::trajectory::PathPlacement;
 use pkm_kinematics::{KinematicsError, Mechanism, WorkingMode};
-use pkm_motors::electric::energy;
 use pkm_motors::{DriveChain, EnergyBreakdown, MotorMap, Regeneration};
 
 use crate::error::{PathPlaceError, Result};
@@ -57,27 +56,29 @@ pub enum Violation {
 pub struct PlacementReport {
     /// The six placement values `(x, y, z, phi, theta, psi)` (m, rad).
     pub placement: [f64; 6],
-    /// Electric energy of each motor, eq. (4.10) with (4.23), by term (J).
-    pub energy: [EnergyBreakdown; 3],
+    /// Electric energy of each motor, eq. (4.10) with (4.23), by term (J): one entry per
+    /// actuator (3 for the Orthoglide 3-axis, 5 for the 5-axis: arm then wrist).
+    pub energy: Vec<EnergyBreakdown>,
     /// Mechanical work of the actuators `int sum_i F_i qdot_i dt` (J, trapezoidal rule).
     pub actuator_work: f64,
     /// Shaking-force variation index `I_delta_f` (N), eqs. (4.13)-(4.14).
     pub shaking_variation: f64,
     /// Maximum shaking-force index `I_f` (N), eq. (4.16).
     pub shaking_max: f64,
-    /// Lowest and highest joint values reached (m or rad).
-    pub joint_range: [(f64, f64); 3],
+    /// Lowest and highest joint values reached (m or rad), per actuator.
+    pub joint_range: Vec<(f64, f64)>,
     /// Peak `|qdot_i|` of each joint.
-    pub peak_rate: [f64; 3],
+    pub peak_rate: Vec<f64>,
     /// Peak `|tau_i|` of each motor (N m); their maximum is `tau_max` (4.18).
-    pub peak_torque: [f64; 3],
+    pub peak_torque: Vec<f64>,
     /// Smallest inverse condition number `1/kappa` (eq. 2.3, in `[0, 1]`) of the inverse
     /// kinematic Jacobian along the path (beyond the thesis, a manipulability objective);
     /// `None` unless the problem computes it ([`PlacementProblem::with_conditioning`]).
     pub min_inverse_condition: Option<f64>,
     /// Constraint values `g <= 0` of (4.20), normalized: per joint, lower range, upper
-    /// range (by the range width), rate and torque (by their limits).
-    pub constraints: [f64; 12],
+    /// range (by the range width), rate and torque (by their limits); `4 n` values for `n`
+    /// actuators.
+    pub constraints: Vec<f64>,
     /// The violated limits (empty when feasible).
     pub violations: Vec<Violation>,
 }
@@ -110,6 +111,55 @@ impl PlacementReport {
             self.shaking_max,
             self.max_torque(),
         ]
+    }
+}
+
+/// A path placement problem as the searches ([`place_mono`](crate::place_mono),
+/// [`place_multi`](crate::place_multi), [`scan`](crate::scan)) see it: placement variables,
+/// the evaluation of a decision vector into a [`PlacementReport`] and the regeneration mode
+/// of the energy objective. Implemented by [`PlacementProblem`] (a translational machine) and
+/// [`FiveAxisProblem`](crate::FiveAxisProblem) (a positioner carrying a wrist).
+pub trait Placement: Sync {
+    /// The placement variables.
+    fn variables(&self) -> &PlacementVariables;
+
+    /// The regeneration mode of the energy objective.
+    fn regeneration(&self) -> Regeneration;
+
+    /// Number of actuators `n`: a report has `4 n` constraints.
+    fn actuator_count(&self) -> usize;
+
+    /// Evaluates the placement `values = (x, y, z, phi, theta, psi)` (m, rad).
+    ///
+    /// # Errors
+    /// A [`PathPlaceError`] when the placement cannot be evaluated (e.g. out of reach).
+    fn evaluate(&self, values: &[f64; 6]) -> Result<PlacementReport>;
+
+    /// Evaluates the decision vector `free` (the free variables of
+    /// [`PlacementVariables`]).
+    ///
+    /// # Errors
+    /// As [`evaluate`](Self::evaluate), and [`PathPlaceError::DimensionMismatch`].
+    fn evaluate_free(&self, free: &[f64]) -> Result<PlacementReport> {
+        self.evaluate(&self.variables().full(free)?)
+    }
+}
+
+impl<D: PlacementDynamics> Placement for PlacementProblem<D> {
+    fn variables(&self) -> &PlacementVariables {
+        PlacementProblem::variables(self)
+    }
+
+    fn regeneration(&self) -> Regeneration {
+        PlacementProblem::regeneration(self)
+    }
+
+    fn actuator_count(&self) -> usize {
+        self.drives.len()
+    }
+
+    fn evaluate(&self, values: &[f64; 6]) -> Result<PlacementReport> {
+        PlacementProblem::evaluate(self, values)
     }
 }
 
@@ -209,23 +259,14 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         &self.variables
     }
 
-    /// The path in `F_p`.
-    pub fn path(&self) -> &PathSamples {
-        &self.path
-    }
-
     /// The regeneration mode of the energy objective.
     pub fn regeneration(&self) -> Regeneration {
         self.regeneration
     }
 
-    /// Evaluates the decision vector `free` (the free variables of
-    /// [`PlacementVariables`]).
-    ///
-    /// # Errors
-    /// As [`evaluate`](Self::evaluate), and [`PathPlaceError::DimensionMismatch`].
-    pub fn evaluate_free(&self, free: &[f64]) -> Result<PlacementReport> {
-        self.evaluate(&self.variables.full(free)?)
+    /// The path in `F_p`.
+    pub fn path(&self) -> &PathSamples {
+        &self.path
     }
 
     /// Evaluates the placement `values = (x, y, z, phi, theta, psi)` (m, rad), whatever the
@@ -238,18 +279,27 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
     /// [`PathPlaceError::Dynamics`] and [`PathPlaceError::Motors`] from the lower models.
     pub fn evaluate(&self, values: &[f64; 6]) -> Result<PlacementReport> {
         let placement = placement_of(values)?;
-        let states = self.path.states();
-        let n = states.len();
-        let mut time = Vec::with_capacity(n);
-        let mut torque: [Vec<f64>; 3] = std::array::from_fn(|_| Vec::with_capacity(n));
-        let mut speed: [Vec<f64>; 3] = std::array::from_fn(|_| Vec::with_capacity(n));
-        let mut acc = Accumulator::default();
-        let mut previous_power: Option<(f64, f64)> = None;
         let axis =
             placement.vector_to_base(&self.cutting.map_or_else(Vector3::z, |c| c.tool_axis()));
-        let motors: [MotorMap; 3] = std::array::from_fn(|i| self.drives[i].motor_map());
+        self.evaluate_with(values, &placement, |k, state| {
+            self.wrench(&axis, state, k, self.path.states()[k].time)
+        })
+    }
+
+    /// The pipeline at `placement` with the external wrench of each sample given by `load`
+    /// (sample index and motion state; `None` for no load): the arm of a 5-axis machine gets
+    /// the cutting force at the tool tip of the carried wrist this way.
+    pub(crate) fn evaluate_with(
+        &self,
+        values: &[f64; 6],
+        placement: &PathPlacement,
+        load: impl Fn(usize, &MotionState<3>) -> Result<Option<ExternalWrench>>,
+    ) -> Result<PlacementReport> {
+        let states = self.path.states();
+        let mut log = ActuatorLog::new(&self.drives, states.len());
+        let mut acc = Accumulator::default();
         for (k, s) in states.iter().enumerate() {
-            let state = self.motion_state(&placement, k)?;
+            let state = self.motion_state(placement, k)?;
             if self.conditioning {
                 let robot = self.dynamics.mechanism();
                 let j = robot.jacobian(state.x(), state.q()).map_err(|e| {
@@ -261,33 +311,46 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
                 })?;
                 acc.conditioning = acc.conditioning.min(inverse_condition_number(&j));
             }
-            let wrench = self.wrench(&axis, &state, k, s.time)?;
+            let wrench = load(k, &state)?;
             let (sample, limbs) = self
                 .dynamics
                 .evaluate_placement(&state, wrench.as_slice())?;
             let limbs = limbs.unwrap_or([sample.shaking_force, Vector3::zeros(), Vector3::zeros()]);
             acc.add_shaking(&limbs);
-            time.push(s.time);
-            let mut power = 0.0;
-            for i in 0..3 {
-                let (qd, f) = (state.qdot()[i], sample.actuator_forces[i]);
-                let m = motors[i].motor_state(qd, state.qddot()[i], f)?;
-                torque[i].push(m.torque);
-                speed[i].push(m.speed);
-                acc.add_joint(i, state.q()[i], qd, m.torque);
-                power += f * qd;
-            }
-            if let Some((t0, p0)) = previous_power {
-                acc.work += 0.5 * (p0 + power) * (s.time - t0);
-            }
-            previous_power = Some((s.time, power));
+            log.push(
+                s.time,
+                state.q().as_slice(),
+                state.qdot().as_slice(),
+                state.qddot().as_slice(),
+                sample.actuator_forces.as_slice(),
+            )?;
         }
-        let mut energies = [EnergyBreakdown::default(); 3];
-        for (i, e) in energies.iter_mut().enumerate() {
-            let c = self.drives[i].motor().require_electric()?;
-            *e = energy(c, &time, &torque[i], &speed[i])?;
-        }
-        Ok(self.report(*values, energies, &acc))
+        let joint = self.dynamics.mechanism().joint_limits();
+        let actuators = log.finish(
+            &self.drives,
+            (joint.min.as_slice(), joint.max.as_slice()),
+            (&self.limits.rate(), &self.limits.torque()),
+            0,
+        )?;
+        let shaking_variation = acc
+            .limb_min
+            .iter()
+            .zip(&acc.limb_max)
+            .map(|(lo, hi)| (hi - lo).norm())
+            .sum();
+        Ok(PlacementReport {
+            placement: *values,
+            energy: actuators.energy,
+            actuator_work: actuators.work,
+            shaking_variation,
+            shaking_max: acc.shaking_max,
+            joint_range: actuators.range,
+            peak_rate: actuators.rate,
+            peak_torque: actuators.torque,
+            min_inverse_condition: self.conditioning.then_some(acc.conditioning),
+            constraints: actuators.constraints,
+            violations: actuators.violations,
+        })
     }
 
     /// IKM, IVM and the joint accelerations at sample `k` placed by `placement`.
@@ -331,118 +394,28 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             &cut.forces(),
         )?))
     }
-
-    /// Indices, constraints and violations from the accumulated extremes.
-    fn report(
-        &self,
-        placement: [f64; 6],
-        energy: [EnergyBreakdown; 3],
-        acc: &Accumulator,
-    ) -> PlacementReport {
-        let joint = self.dynamics.mechanism().joint_limits();
-        let mut constraints = [0.0; 12];
-        let mut violations = Vec::new();
-        for i in 0..3 {
-            let (lo, hi) = acc.range[i];
-            let (min, max) = (joint.min[i], joint.max[i]);
-            // an unbounded side never binds; a degenerate range is scaled by 1
-            let width = match max - min {
-                w if w.is_finite() && w > 0.0 => w,
-                _ => 1.0,
-            };
-            let (rate_max, torque_max) = (self.limits.rate()[i], self.limits.torque()[i]);
-            constraints[4 * i] = if min.is_finite() {
-                (min - lo) / width
-            } else {
-                -1.0
-            };
-            constraints[4 * i + 1] = if max.is_finite() {
-                (hi - max) / width
-            } else {
-                -1.0
-            };
-            constraints[4 * i + 2] = acc.rate[i] / rate_max - 1.0;
-            constraints[4 * i + 3] = acc.torque[i] / torque_max - 1.0;
-            if lo < min || hi > max {
-                violations.push(Violation::JointRange {
-                    joint: i,
-                    value: if lo < min { lo } else { hi },
-                    min,
-                    max,
-                });
-            }
-            if acc.rate[i] > rate_max {
-                violations.push(Violation::JointRate {
-                    joint: i,
-                    value: acc.rate[i],
-                    max: rate_max,
-                });
-            }
-            if acc.torque[i] > torque_max {
-                violations.push(Violation::MotorTorque {
-                    motor: i,
-                    value: acc.torque[i],
-                    max: torque_max,
-                });
-            }
-        }
-        let shaking_variation = acc
-            .limb_min
-            .iter()
-            .zip(&acc.limb_max)
-            .map(|(lo, hi)| (hi - lo).norm())
-            .sum();
-        PlacementReport {
-            placement,
-            energy,
-            actuator_work: acc.work,
-            shaking_variation,
-            shaking_max: acc.shaking_max,
-            joint_range: acc.range,
-            peak_rate: acc.rate,
-            peak_torque: acc.torque,
-            min_inverse_condition: self.conditioning.then_some(acc.conditioning),
-            constraints,
-            violations,
-        }
-    }
 }
 
-/// Running extremes along the path.
+/// Running extremes of the shaking forces and the conditioning along the path.
 struct Accumulator {
-    range: [(f64, f64); 3],
-    rate: [f64; 3],
-    torque: [f64; 3],
     limb_min: [Vector3<f64>; 3],
     limb_max: [Vector3<f64>; 3],
     shaking_max: f64,
-    work: f64,
     conditioning: f64,
 }
 
 impl Default for Accumulator {
     fn default() -> Self {
         Self {
-            range: [(f64::INFINITY, f64::NEG_INFINITY); 3],
-            rate: [0.0; 3],
-            torque: [0.0; 3],
             limb_min: [Vector3::repeat(f64::INFINITY); 3],
             limb_max: [Vector3::repeat(f64::NEG_INFINITY); 3],
             shaking_max: 0.0,
-            work: 0.0,
             conditioning: 1.0,
         }
     }
 }
 
 impl Accumulator {
-    fn add_joint(&mut self, i: usize, q: f64, qdot: f64, tau: f64) {
-        let r = &mut self.range[i];
-        *r = (r.0.min(q), r.1.max(q));
-        self.rate[i] = self.rate[i].max(qdot.abs());
-        self.torque[i] = self.torque[i].max(tau.abs());
-    }
-
     /// Eq. (4.14) extremes per limb and `F_sh = sum_i |f_sh^i|` of (4.16) with (4.27).
     fn add_shaking(&mut self, limbs: &[Vector3<f64>; 3]) {
         let mut sum = 0.0;
@@ -452,5 +425,163 @@ impl Accumulator {
             sum += f.norm();
         }
         self.shaking_max = self.shaking_max.max(sum);
+    }
+}
+
+/// The motor torque and speed of each actuator at every sample, the joint extremes and the
+/// actuators' mechanical work: what the energy (4.10), the peak torque (4.18) and the
+/// constraints (4.20) are computed from, for any number of actuators.
+pub(crate) struct ActuatorLog {
+    maps: Vec<MotorMap>,
+    time: Vec<f64>,
+    torque: Vec<Vec<f64>>,
+    speed: Vec<Vec<f64>>,
+    range: Vec<(f64, f64)>,
+    rate: Vec<f64>,
+    peak: Vec<f64>,
+    work: f64,
+    previous_power: Option<(f64, f64)>,
+}
+
+/// What an [`ActuatorLog`] gives at the end of the path.
+pub(crate) struct ActuatorSummary {
+    pub(crate) energy: Vec<EnergyBreakdown>,
+    pub(crate) work: f64,
+    pub(crate) range: Vec<(f64, f64)>,
+    pub(crate) rate: Vec<f64>,
+    pub(crate) torque: Vec<f64>,
+    pub(crate) constraints: Vec<f64>,
+    pub(crate) violations: Vec<Violation>,
+}
+
+impl ActuatorLog {
+    /// An empty log for `drives` (one per actuator), room for `samples` samples; each
+    /// drive's constants are computed once ([`DriveChain::motor_map`]).
+    pub(crate) fn new(drives: &[DriveChain], samples: usize) -> Self {
+        let n = drives.len();
+        Self {
+            maps: drives.iter().map(DriveChain::motor_map).collect(),
+            time: Vec::with_capacity(samples),
+            torque: vec![Vec::with_capacity(samples); n],
+            speed: vec![Vec::with_capacity(samples); n],
+            range: vec![(f64::INFINITY, f64::NEG_INFINITY); n],
+            rate: vec![0.0; n],
+            peak: vec![0.0; n],
+            work: 0.0,
+            previous_power: None,
+        }
+    }
+
+    /// Records one sample at `time` (s): joint positions, rates and accelerations and the
+    /// actuator forces (N or N m) of every actuator, mapped to the motors.
+    ///
+    /// # Errors
+    /// [`PathPlaceError::Motors`] from the drive model.
+    pub(crate) fn push(
+        &mut self,
+        time: f64,
+        q: &[f64],
+        qdot: &[f64],
+        qddot: &[f64],
+        force: &[f64],
+    ) -> Result<()> {
+        self.time.push(time);
+        let mut power = 0.0;
+        for (i, map) in self.maps.iter().enumerate() {
+            let m = map.motor_state(qdot[i], qddot[i], force[i])?;
+            self.torque[i].push(m.torque);
+            self.speed[i].push(m.speed);
+            let r = &mut self.range[i];
+            *r = (r.0.min(q[i]), r.1.max(q[i]));
+            self.rate[i] = self.rate[i].max(qdot[i].abs());
+            self.peak[i] = self.peak[i].max(m.torque.abs());
+            power += force[i] * qdot[i];
+        }
+        if let Some((t0, p0)) = self.previous_power {
+            self.work += 0.5 * (p0 + power) * (time - t0);
+        }
+        self.previous_power = Some((time, power));
+        Ok(())
+    }
+
+    /// The electric energy of each motor and the constraints (4.20) against the joint
+    /// bounds `joint = (min, max)` and the `limits = (rate, torque)` of each actuator; the
+    /// violations number the actuators from `first`.
+    ///
+    /// # Errors
+    /// [`PathPlaceError::Motors`] from the electric model.
+    pub(crate) fn finish(
+        self,
+        drives: &[DriveChain],
+        joint: (&[f64], &[f64]),
+        limits: (&[f64], &[f64]),
+        first: usize,
+    ) -> Result<ActuatorSummary> {
+        let n = drives.len();
+        let mut energy = Vec::with_capacity(n);
+        let mut constraints = Vec::with_capacity(4 * n);
+        let mut violations = Vec::new();
+        for (i, drive) in drives.iter().enumerate() {
+            let c = drive.motor().require_electric()?;
+            energy.push(pkm_motors::electric::energy(
+                c,
+                &self.time,
+                &self.torque[i],
+                &self.speed[i],
+            )?);
+            let (lo, hi) = self.range[i];
+            let (min, max) = (joint.0[i], joint.1[i]);
+            // an unbounded side never binds; a degenerate range is scaled by 1
+            let width = match max - min {
+                w if w.is_finite() && w > 0.0 => w,
+                _ => 1.0,
+            };
+            let (rate_max, torque_max) = (limits.0[i], limits.1[i]);
+            constraints.extend([
+                if min.is_finite() {
+                    (min - lo) / width
+                } else {
+                    -1.0
+                },
+                if max.is_finite() {
+                    (hi - max) / width
+                } else {
+                    -1.0
+                },
+                self.rate[i] / rate_max - 1.0,
+                self.peak[i] / torque_max - 1.0,
+            ]);
+            if lo < min || hi > max {
+                violations.push(Violation::JointRange {
+                    joint: first + i,
+                    value: if lo < min { lo } else { hi },
+                    min,
+                    max,
+                });
+            }
+            if self.rate[i] > rate_max {
+                violations.push(Violation::JointRate {
+                    joint: first + i,
+                    value: self.rate[i],
+                    max: rate_max,
+                });
+            }
+            if self.peak[i] > torque_max {
+                violations.push(Violation::MotorTorque {
+                    motor: first + i,
+                    value: self.peak[i],
+                    max: torque_max,
+                });
+            }
+        }
+        Ok(ActuatorSummary {
+            energy,
+            work: self.work,
+            range: self.range,
+            rate: self.rate,
+            torque: self.peak,
+            constraints,
+            violations,
+        })
     }
 }

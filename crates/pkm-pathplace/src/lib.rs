@@ -18,8 +18,13 @@
 //!   min/max table of Table 4.6 and the correlation matrix of fig. 4.22; beyond the thesis,
 //!   [`Objective::Conditioning`] (the worst condition number of the Jacobian along the
 //!   path) as a further objective;
-//! * [`orthoglide`]: the Orthoglide 3-axis problem of sec. 4.3; [`study`]: the study of
-//!   sec. 4.4 (Tables 4.4 and 4.6, figs. 4.13-4.22) returning data and a report.
+//! * [`five_axis`] (beyond the thesis): [`FiveAxisProblem`], a 5-axis [`ToolPath`] (tool tip
+//!   and tool direction) placed on a translational arm carrying a 2-dof wrist
+//!   ([`OrienterDynamics`]), e.g. the Orthoglide 5-axis; the searches take any
+//!   [`Placement`], so they run on it unchanged;
+//! * [`orthoglide`]: the Orthoglide 3-axis problem of sec. 4.3 and the Orthoglide 5-axis
+//!   problem; [`study`]: the study of sec. 4.4 (Tables 4.4 and 4.6, figs. 4.13-4.22)
+//!   returning data and a report.
 //!
 //! The motor's electric constants of the Orthoglide study are ASSUMED values (the thesis
 //! does not give them, see `pkm-motors`' catalogue): energies are illustrative, only their
@@ -51,6 +56,7 @@
 
 pub mod error;
 pub mod evaluate;
+pub mod five_axis;
 pub mod model;
 pub mod optimize;
 pub mod orthoglide;
@@ -59,7 +65,8 @@ pub mod study;
 pub mod variables;
 
 pub use error::{PathPlaceError, Result};
-pub use evaluate::{PlacementProblem, PlacementReport, Violation};
+pub use evaluate::{Placement, PlacementProblem, PlacementReport, Violation};
+pub use five_axis::{FiveAxisProblem, Orienter, OrienterDynamics, ToolPath};
 pub use model::{ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementSample};
 pub use optimize::{
     Extremes, FourObjectives, MonoResult, MultiResult, Objective, Sense, SingleObjective,

@@ -7,8 +7,7 @@ use pkm_moo::{
 use rayon::prelude::*;
 
 use crate::error::{PathPlaceError, Result};
-use crate::evaluate::{PlacementProblem, PlacementReport};
-use crate::model::PlacementDynamics;
+use crate::evaluate::{Placement, PlacementReport};
 
 /// The four objectives of sec. 4.2.2, in the order of (4.30).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -55,14 +54,15 @@ impl Objective {
     ///
     /// # Errors
     /// [`PathPlaceError::InvalidParameter`] for [`Objective::Conditioning`] when the report
-    /// has no conditioning (see [`PlacementProblem::with_conditioning`]).
+    /// has no conditioning (see
+    /// [`PlacementProblem::with_conditioning`](crate::PlacementProblem::with_conditioning)).
     pub fn value(self, report: &PlacementReport, mode: pkm_motors::Regeneration) -> Result<f64> {
         match self {
             Self::Conditioning => report.min_inverse_condition.map(|c| 1.0 / c).ok_or(
                 PathPlaceError::InvalidParameter {
                     name: "objective Conditioning",
                     value: 4.0,
-                    reason: "needs PlacementProblem::with_conditioning(true)",
+                    reason: "needs a problem with conditioning on (PlacementProblem::with_conditioning)",
                 },
             ),
             _ => Ok(report.objectives(mode)[self.index()]),
@@ -81,18 +81,18 @@ pub enum Sense {
     Maximize,
 }
 
-/// One objective of a placement problem as a `pkm-moo` [`Problem`] with the 12 constraints of
-/// (4.20) (normalized, see [`PlacementReport::constraints`]).
+/// One objective of a placement problem as a `pkm-moo` [`Problem`] with the constraints of
+/// (4.20), four per actuator (normalized, see [`PlacementReport::constraints`]).
 #[derive(Clone, Copy, Debug)]
-pub struct SingleObjective<'a, D> {
-    problem: &'a PlacementProblem<D>,
+pub struct SingleObjective<'a, P: ?Sized> {
+    problem: &'a P,
     objective: Objective,
     sense: Sense,
 }
 
-impl<'a, D: PlacementDynamics> SingleObjective<'a, D> {
+impl<'a, P: Placement + ?Sized> SingleObjective<'a, P> {
     /// `objective` of `problem`, in the direction `sense`.
-    pub fn new(problem: &'a PlacementProblem<D>, objective: Objective, sense: Sense) -> Self {
+    pub fn new(problem: &'a P, objective: Objective, sense: Sense) -> Self {
         Self {
             problem,
             objective,
@@ -101,7 +101,7 @@ impl<'a, D: PlacementDynamics> SingleObjective<'a, D> {
     }
 }
 
-impl<D: PlacementDynamics> Problem for SingleObjective<'_, D> {
+impl<P: Placement + ?Sized> Problem for SingleObjective<'_, P> {
     fn variables(&self) -> Vec<Variable> {
         self.problem.variables().decision_variables()
     }
@@ -109,7 +109,7 @@ impl<D: PlacementDynamics> Problem for SingleObjective<'_, D> {
         1
     }
     fn n_constraints(&self) -> usize {
-        12
+        4 * self.problem.actuator_count()
     }
     fn evaluate(&self, x: &[f64]) -> std::result::Result<Evaluation, EvaluationError> {
         let r = self.problem.evaluate_free(x)?;
@@ -118,24 +118,24 @@ impl<D: PlacementDynamics> Problem for SingleObjective<'_, D> {
             Sense::Minimize => f,
             Sense::Maximize => -f,
         };
-        Ok(Evaluation::new(vec![f], r.constraints.to_vec()))
+        Ok(Evaluation::new(vec![f], r.constraints))
     }
 }
 
 /// The four objectives of (4.30) as a `pkm-moo` [`Problem`] with the constraints (4.20).
 #[derive(Clone, Copy, Debug)]
-pub struct FourObjectives<'a, D> {
-    problem: &'a PlacementProblem<D>,
+pub struct FourObjectives<'a, P: ?Sized> {
+    problem: &'a P,
 }
 
-impl<'a, D: PlacementDynamics> FourObjectives<'a, D> {
+impl<'a, P: Placement + ?Sized> FourObjectives<'a, P> {
     /// The four objectives of `problem`.
-    pub fn new(problem: &'a PlacementProblem<D>) -> Self {
+    pub fn new(problem: &'a P) -> Self {
         Self { problem }
     }
 }
 
-impl<D: PlacementDynamics> Problem for FourObjectives<'_, D> {
+impl<P: Placement + ?Sized> Problem for FourObjectives<'_, P> {
     fn variables(&self) -> Vec<Variable> {
         self.problem.variables().decision_variables()
     }
@@ -143,13 +143,13 @@ impl<D: PlacementDynamics> Problem for FourObjectives<'_, D> {
         4
     }
     fn n_constraints(&self) -> usize {
-        12
+        4 * self.problem.actuator_count()
     }
     fn evaluate(&self, x: &[f64]) -> std::result::Result<Evaluation, EvaluationError> {
         let r = self.problem.evaluate_free(x)?;
         Ok(Evaluation::new(
             r.objectives(self.problem.regeneration()).to_vec(),
-            r.constraints.to_vec(),
+            r.constraints,
         ))
     }
 }
@@ -181,8 +181,8 @@ pub struct MonoResult {
 ///
 /// # Errors
 /// [`PathPlaceError::Moo`] for bad options; [`PathPlaceError`] from the re-evaluation.
-pub fn place_mono<D: PlacementDynamics>(
-    problem: &PlacementProblem<D>,
+pub fn place_mono<P: Placement + ?Sized>(
+    problem: &P,
     objective: Objective,
     sense: Sense,
     n_starts: usize,
@@ -282,8 +282,8 @@ pub struct MultiResult {
 ///
 /// # Errors
 /// [`PathPlaceError::Moo`] for bad settings; [`PathPlaceError`] from the re-evaluation.
-pub fn place_multi<D: PlacementDynamics>(
-    problem: &PlacementProblem<D>,
+pub fn place_multi<P: Placement + ?Sized>(
+    problem: &P,
     pop_size: usize,
     evaluations: usize,
     seed: u64,
@@ -353,8 +353,8 @@ pub fn place_multi<D: PlacementDynamics>(
 /// # Errors
 /// [`PathPlaceError::DimensionMismatch`] when `counts` does not match the free variables,
 /// [`PathPlaceError::InvalidParameter`] for a zero count.
-pub fn scan<D: PlacementDynamics>(
-    problem: &PlacementProblem<D>,
+pub fn scan<P: Placement + ?Sized>(
+    problem: &P,
     counts: &[usize],
 ) -> Result<Vec<(Vec<f64>, Result<PlacementReport>)>> {
     let vars = problem.variables().decision_variables();

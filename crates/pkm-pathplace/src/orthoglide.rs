@@ -1,16 +1,23 @@
 //! The Orthoglide 3-axis study of sec. 4.3-4.4: drives, limits, rectangle paths and the
-//! placement problem of (4.29)-(4.30).
+//! placement problem of (4.29)-(4.30); beyond the thesis, the same placement for the
+//! Orthoglide 5-axis with its wrist ([`orthoglide_5axis_problem`]).
 
 use std::f64::consts::FRAC_PI_2;
 
-use pkm_dynamics::OrthoglideDynamics;
-use pkm_kinematics::WorkingMode;
+use nalgebra::Vector3;
+use pkm_dynamics::mechanisms::orthoglide::PLATFORM;
+use pkm_dynamics::{
+    CuttingForces, Gravity, OrthoglideDynamics, OrthoglideMasses, THESIS_GRAVITY, WristDynamics,
+};
+use pkm_kinematics::{Orthoglide, SphericalWrist, WorkingMode};
 use pkm_motors::{
-    Actuator, BallScrew, BallScrewSpec, Catalogue, DriveChain, Regeneration, Transmission,
+    Actuator, BallScrew, BallScrewSpec, Catalogue, DriveChain, ElectricSpec, InertiaReflection,
+    Motor, MotorSpec, Regeneration, Transmission,
 };
 
 use crate::error::Result;
 use crate::evaluate::PlacementProblem;
+use crate::five_axis::{FiveAxisProblem, Orienter, ToolPath};
 use crate::model::{ActuatorLimits, CuttingLoad};
 use crate::path::PathSamples;
 use crate::variables::PlacementVariables;
@@ -114,4 +121,123 @@ pub fn orthoglide_3axis_problem(
     )?
     .with_cutting(CuttingLoad::ORTHOGLIDE_SEC_4_3_2)
     .with_regeneration(STUDY_REGENERATION))
+}
+
+/// `motor` with the electric constants `electric` added (the thesis' chapter-3 motors have
+/// none in the catalogue).
+fn with_electric(motor: &Motor, electric: ElectricSpec) -> Result<Motor> {
+    Ok(Motor::new(MotorSpec {
+        electric: Some(electric),
+        ..motor.spec().clone()
+    })?)
+}
+
+/// The drive of each Orthoglide 5-axis arm actuator: the choice of sec. 3.4.3.5, motor M3
+/// (Parker MPP0923D, Table 3.13) through a belt of ratio `eta = 4/3` on the ball screw of
+/// Table 3.12 (with its 0.5 N m friction and 85 % efficiency). The electric constants are
+/// ASSUMED (no source gives them): `K_t = 0.7 N m/A` (5.7 A at the 4.0 N m rated torque),
+/// `K_e = K_t / 3` (the power balance of eq. 4.23 with rms phase quantities, as for the
+/// chapter-4 motor), `R = 1.2 ohm`, `L = 4 mH` per phase.
+///
+/// # Errors
+/// [`crate::PathPlaceError::Motors`] if the embedded catalogue cannot be read (a build
+/// defect).
+pub fn orthoglide_5axis_arm_drive() -> Result<DriveChain> {
+    let motor = with_electric(
+        Catalogue::embedded()?.motor("MPP0923D")?,
+        ElectricSpec {
+            torque_constant: 0.7,
+            back_emf_constant: 0.7 / 3.0,
+            resistance: 1.2,
+            inductance: 4e-3,
+            phases: 3,
+        },
+    )?;
+    Ok(DriveChain::new(
+        motor,
+        Transmission::belt(4.0 / 3.0, 1.0)?,
+        Actuator::Linear(BallScrew::orthoglide()),
+    )?)
+}
+
+/// The drive of each wrist actuator: the harmonic-drive gearmotor FFA 20-80 of Table 3.7
+/// (ratio 80). Its output inertia is already a rotor of [`WristDynamics`], so the drive adds
+/// none ([`InertiaReflection::InForce`]). The electric constants are ASSUMED (motor side):
+/// `K_t = 0.1 N m/A` (2.9 A at the 0.29 N m motor-side rated torque), `K_e = K_t / 3`,
+/// `R = 1.5 ohm`, `L = 1.5 mH` per phase.
+///
+/// # Errors
+/// [`crate::PathPlaceError::Motors`] if the embedded catalogue cannot be read (a build
+/// defect).
+pub fn orthoglide_5axis_wrist_drive() -> Result<DriveChain> {
+    let catalogue = Catalogue::embedded()?;
+    let gearmotor = catalogue.gearmotor("FFA 20-80")?;
+    let motor = with_electric(
+        gearmotor.motor(),
+        ElectricSpec {
+            torque_constant: 0.1,
+            back_emf_constant: 0.1 / 3.0,
+            resistance: 1.5,
+            inductance: 1.5e-3,
+            phases: 3,
+        },
+    )?;
+    Ok(DriveChain::new(
+        motor,
+        gearmotor.gear().clone(),
+        Actuator::Rotary { load_inertia: 0.0 },
+    )?
+    .with_inertia_reflection(InertiaReflection::InForce))
+}
+
+/// The 5-axis placement problem of `tool` (in `F_p`) on the Orthoglide 5-axis with a tool of
+/// length `tool_length` (m): the arm of Table 3.11 (22.86 kg platform carrying the wrist)
+/// bounded to its cubic workspace (edge 0.5 m), gravity along `-Z_b` for the arm and `M g`
+/// for the wrist (`M` = [`SphericalWrist::orthoglide_mounting`], which gives the `(0, -9.81,
+/// 0)` of (A.1)), the drives [`orthoglide_5axis_arm_drive`] and
+/// [`orthoglide_5axis_wrist_drive`], limits from the motors (joint rate at the motor's
+/// maximum speed, torque = rated torque, as Table 4.2 does for the 3-axis), the cutting
+/// forces of sec. 4.3.2 at the tool tip, working modes 0, the placement variables of
+/// [`orthoglide_3axis_variables`] on this arm's cube and [`STUDY_REGENERATION`].
+///
+/// # Errors
+/// [`crate::PathPlaceError::InvalidParameter`] for a negative tool length; those of the
+/// drives.
+pub fn orthoglide_5axis_problem(
+    tool: ToolPath,
+    tool_length: f64,
+) -> Result<FiveAxisProblem<OrthoglideDynamics, WristDynamics>> {
+    let robot = Orthoglide::orthoglide_5axis()?;
+    let robot = robot.with_joint_limits(robot.cube_joint_limits())?;
+    let arm_dynamics = OrthoglideDynamics::new(robot, OrthoglideMasses::TABLE_3_11)?;
+    let arm_drive = orthoglide_5axis_arm_drive()?;
+    let arm_limits = ActuatorLimits::new(
+        [arm_drive.output_speed(arm_drive.motor().max_speed()); 3],
+        [arm_drive.motor().continuous_torque(); 3],
+    )?;
+    let variables = orthoglide_3axis_variables(&arm_dynamics)?;
+    let arm = PlacementProblem::new(
+        arm_dynamics,
+        [arm_drive.clone(), arm_drive.clone(), arm_drive],
+        arm_limits,
+        WorkingMode(0),
+        tool.centre_path(tool_length)?,
+        variables,
+    )?
+    .with_regeneration(STUDY_REGENERATION);
+    let mounting = SphericalWrist::orthoglide_mounting();
+    let wrist = WristDynamics::orthoglide()?.with_gravity(Gravity::new(
+        mounting * Vector3::new(0.0, 0.0, -THESIS_GRAVITY),
+    )?);
+    let wrist_drive = orthoglide_5axis_wrist_drive()?;
+    let orienter = Orienter::new(
+        wrist,
+        mounting,
+        WorkingMode(0),
+        [wrist_drive.clone(), wrist_drive.clone()],
+        [wrist_drive.output_speed(wrist_drive.motor().max_speed()); 2],
+        [wrist_drive.motor().continuous_torque(); 2],
+    )?;
+    Ok(FiveAxisProblem::new(arm, orienter, tool, tool_length)?
+        .with_cutting(CuttingForces::SEC_4_3_2, PLATFORM))
 }
