@@ -1,11 +1,16 @@
 //! Criterion benchmarks of the 3-PRR stiffness at one pose: the fast path against the generic
 //! virtual joint method and matrix structural analysis on the same model, and the inverse
-//! kinematics as a baseline of what a design loop already pays per pose.
+//! kinematics as a baseline of what a design loop already pays per pose. The same for the
+//! Orthoglide 3-axis (closed form against MSA, with the inverse kinematics and kinematic
+//! Jacobian as the baseline a path-placement sample already pays).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use pkm_kinematics::{Mechanism, Prr3, WorkingMode};
-use pkm_stiffness::{ActuatorStiffness, CrossSection, Material, Prr3Stiffness, Prr3StiffnessSpec};
+use pkm_stiffness::{
+    ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
+    Prr3StiffnessSpec,
+};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::hint::black_box;
@@ -89,5 +94,72 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+fn bench_orthoglide(c: &mut Criterion) {
+    let model = OrthoglideStiffness::assumed_3axis().expect("valid model");
+    let robot = *model.robot();
+    let cube = robot.workspace();
+    let mut rng = ChaCha8Rng::seed_from_u64(42);
+    let poses: Vec<(Vector3<f64>, Vector3<f64>)> = (0..64)
+        .map(|_| {
+            let p = Vector3::from_fn(|_, _| rng.random_range(cube.min..cube.max));
+            let rho = robot
+                .inverse_kinematics(&p, WorkingMode(0))
+                .expect("the cube is reachable");
+            (p, rho)
+        })
+        .collect();
+    let mut group = c.benchmark_group("orthoglide_stiffness_one_posture");
+    let mut i = 0;
+    let mut next = || {
+        i = (i + 1) % poses.len();
+        poses[i]
+    };
+    group.bench_function("baseline_inverse_kinematics_and_jacobian", |b| {
+        b.iter(|| {
+            let (p, _) = next();
+            black_box(
+                robot
+                    .inverse_kinematics(black_box(&p), WorkingMode(0))
+                    .and_then(|rho| robot.jacobians(&p, &rho))
+                    .and_then(|j| j.inverse_kinematic()),
+            )
+        })
+    });
+    group.bench_function("leg_kinematics_at_joints", |b| {
+        let zero = Vector3::zeros();
+        b.iter(|| {
+            let (p, rho) = next();
+            black_box(robot.leg_kinematics_at_joints(
+                (black_box(&p), &zero, &zero),
+                (black_box(&rho), &zero, &zero),
+            ))
+        })
+    });
+    group.bench_function("fast_6x6", |b| {
+        b.iter(|| {
+            let (p, rho) = next();
+            black_box(model.stiffness(black_box(&p), black_box(&rho)))
+        })
+    });
+    group.bench_function("fast_translational", |b| {
+        b.iter(|| {
+            let (p, rho) = next();
+            black_box(model.translational(black_box(&p), black_box(&rho)))
+        })
+    });
+    group.sample_size(20);
+    group.bench_function("msa", |b| {
+        b.iter(|| {
+            let (p, rho) = next();
+            black_box(
+                model
+                    .msa_structure(&p, &rho)
+                    .and_then(|(frame, node)| frame.condensed_stiffness(node)),
+            )
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench, bench_orthoglide);
 criterion_main!(benches);

@@ -10,6 +10,9 @@
 //! * [`msa`]: matrix structural analysis, the independent second method;
 //! * [`prr3`]: the 3-PRR model of fig. 2.5 and (2.32)-(2.34), with an allocation-free fast
 //!   path for design loops;
+//! * [`orthoglide`]: the Orthoglide 3-axis (P-R-Pa-R legs, overconstrained): matrix
+//!   structural analysis of the whole machine as the reference and a closed-form virtual-joint
+//!   fast path with the translational stiffness path placement needs (not in the thesis);
 //! * [`accuracy`]: deflections (2.4) and the indices of (2.52)-(2.54);
 //! * [`frequency`]: natural frequencies (2.9)-(2.11).
 //!
@@ -48,6 +51,7 @@ pub mod error;
 pub mod frequency;
 pub mod material;
 pub mod msa;
+pub mod orthoglide;
 pub mod prr3;
 pub mod section;
 pub mod vjm;
@@ -63,6 +67,7 @@ pub use error::{Result, StiffnessError};
 pub use frequency::{NaturalModes, natural_frequencies};
 pub use material::{Material, MaterialSpec};
 pub use msa::{FrameStructure, NodeId};
+pub use orthoglide::{OrthoglideStiffness, OrthoglideStiffnessSpec, TranslationalStiffness};
 pub use prr3::{ActuatorStiffness, Prr3Stiffness, Prr3StiffnessSpec};
 pub use section::{CrossSection, SectionShape};
 pub use vjm::{JointAxis, JointKind, Leg, LegElement, LegJacobians, VjmModel};

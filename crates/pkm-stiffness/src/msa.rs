@@ -161,6 +161,50 @@ impl FrameStructure {
         self.push(parent.position, dofs, false)
     }
 
+    /// A node at `position` (m) rigidly attached to `parent` (a rigid body, e.g. a platform
+    /// link): its translation is the parent's plus `theta_parent x (position - parent)`, its
+    /// rotation the parent's. It adds no unknown.
+    ///
+    /// # Example
+    /// A cantilever of length `L` extended by a rigid arm of length `a` along its axis: the
+    /// lateral compliance at the arm's end is `(L^3/3 + L^2 a + L a^2) / (E I)`.
+    /// ```
+    /// use pkm_stiffness::{CrossSection, FrameStructure, Material};
+    /// use nalgebra::Vector3;
+    /// let (section, steel) = (CrossSection::solid_circle(0.01)?, Material::steel());
+    /// let (l, a) = (0.5, 0.2);
+    /// let mut frame = FrameStructure::new();
+    /// let root = frame.ground(Vector3::zeros())?;
+    /// let end = frame.free_node(Vector3::new(l + a, 0.0, 0.0))?;
+    /// let tip = frame.rigid_link(end, Vector3::new(l, 0.0, 0.0))?;
+    /// frame.beam(root, tip, section, steel, Vector3::z())?;
+    /// let c = frame.condensed_stiffness(end)?.try_inverse().unwrap();
+    /// let ei = steel.youngs_modulus() * section.i_z();
+    /// let expected = (l.powi(3) / 3.0 + l * l * a + l * a * a) / ei;
+    /// assert!((c[(1, 1)] / expected - 1.0).abs() < 1e-9);
+    /// # Ok::<(), pkm_stiffness::StiffnessError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`StiffnessError::UnknownNode`], or [`StiffnessError::NonFinite`] for a non-finite
+    /// position.
+    pub fn rigid_link(&mut self, parent: NodeId, position: Vector3<f64>) -> Result<NodeId> {
+        ensure_finite("node position", position.as_slice())?;
+        let parent = self.node(parent)?.clone();
+        let r = position - parent.position;
+        let mut dofs = parent.dofs.clone();
+        // (theta x r)_k = sum_j theta_j (e_j x r)_k
+        for j in 0..3 {
+            let lever = Vector3::ith(j, 1.0).cross(&r);
+            for (k, dof) in dofs.iter_mut().take(3).enumerate() {
+                if lever[k] != 0.0 {
+                    dof.extend(parent.dofs[3 + j].iter().map(|&(u, c)| (u, c * lever[k])));
+                }
+            }
+        }
+        self.push(position, dofs, false)
+    }
+
     /// A beam from node `from` to node `to`, its local `z` axis as close as possible to
     /// `z_reference` (base axes, e.g. the normal of a planar mechanism).
     ///

@@ -69,7 +69,8 @@ struct Constants {
 const IN_PLANE: [usize; 3] = [0, 1, 5];
 const OUT_OF_PLANE: [usize; 3] = [2, 3, 4];
 
-fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
+/// The out-of-plane block `(z, rot_x, rot_y)` of a 6x6 matrix.
+pub(crate) fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
     Matrix3::from_fn(|r, s| c[(OUT_OF_PLANE[r], OUT_OF_PLANE[s])])
 }
 
@@ -399,12 +400,9 @@ impl StiffnessModel<3> for Prr3Stiffness {
     }
 }
 
-/// Out-of-plane compliance `(z, rot_x, rot_y)` at `P` of a spring whose local `x` axis is
-/// `u` (in the plane) and whose origin is at `P - d`: `J C J^T`, where a local rotation
-/// `w` moves `P` by `(w x d)_z` out of the plane.
 /// The inverse of a symmetric 3x3 matrix (its symmetric part) by the adjugate, or `None`
 /// unless it is positive definite (leading principal minors > 0, Sylvester's criterion).
-fn spd_inverse_3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
+pub(crate) fn spd_inverse_3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     let s = |i: usize, j: usize| 0.5 * (m[(i, j)] + m[(j, i)]);
     let (a, b, c, d, e, f) = (s(0, 0), s(0, 1), s(0, 2), s(1, 1), s(1, 2), s(2, 2));
     let (c00, c01, c02) = (d * f - e * e, c * e - b * f, b * e - c * d);
@@ -416,7 +414,14 @@ fn spd_inverse_3(m: &Matrix3<f64>) -> Option<Matrix3<f64>> {
     Some(Matrix3::new(c00, c01, c02, c01, c11, c12, c02, c12, c22) / det)
 }
 
-fn carried_out_of_plane(local: &Matrix3<f64>, u: &Vector2<f64>, d: &Vector2<f64>) -> Matrix3<f64> {
+/// Out-of-plane compliance `(z, rot_x, rot_y)` at `P` of a spring whose local `x` axis is
+/// `u` (in the plane) and whose origin is at `P - d`: `J C J^T`, where a local rotation
+/// `w` moves `P` by `(w x d)_z` out of the plane.
+pub(crate) fn carried_out_of_plane(
+    local: &Matrix3<f64>,
+    u: &Vector2<f64>,
+    d: &Vector2<f64>,
+) -> Matrix3<f64> {
     let rot = Matrix2::new(u.x, -u.y, u.y, u.x);
     let lever = nalgebra::RowVector2::new(d.y, -d.x) * rot;
     let mut j = Matrix3::zeros();

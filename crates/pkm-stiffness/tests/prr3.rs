@@ -50,9 +50,15 @@ proptest! {
         prop_assume!(q.is_ok());
         let q = q.unwrap();
         let fast = m.planar_stiffness(&x, &q).unwrap();
-        let generic = pkm_stiffness::planar_stiffness(&m.stiffness(&x, &q).unwrap()).unwrap();
+        let k = m.stiffness(&x, &q).unwrap();
+        let generic = pkm_stiffness::planar_stiffness(&k).unwrap();
+        // two algorithms on the same matrix agree to rounding amplified by its conditioning
+        // (near a singularity k_xy_min falls to a few N/m against 1e7 N/m)
+        let eig = k.symmetric_eigenvalues();
+        let condition = eig.max() / eig.min();
+        let tol = 1e-10f64.max(1e3 * f64::EPSILON * condition);
         for (a, b) in [(fast.k_xy_min, generic.k_xy_min), (fast.k_z, generic.k_z), (fast.k_phi_z, generic.k_phi_z)] {
-            prop_assert!((a / b - 1.0).abs() < 1e-10, "{a} vs {b}");
+            prop_assert!((a / b - 1.0).abs() < tol, "{a} vs {b} (condition {condition:e})");
         }
         let (frame, platform) = m.msa_structure(&x, &q).unwrap();
         let msa = frame.condensed_stiffness(platform).unwrap();
