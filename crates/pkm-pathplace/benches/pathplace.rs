@@ -1,7 +1,7 @@
 //! Benchmarks of path placement: one evaluation of the 0.03 m x 0.06 m rectangle at 0.66 m/s
-//! sampled at 1 kHz (target < 0.3 ms), against the bare inverse dynamics along the same
-//! samples as a baseline; one 5-axis evaluation against its arm's part; the mono-objective
-//! search, a 41 x 41 map and the 4-objective run.
+//! sampled at 1 kHz (target < 0.3 ms), also with the stiffness along the path, against the
+//! bare inverse dynamics along the same samples as a baseline; one 5-axis evaluation against
+//! its arm's part; the mono-objective search, a 41 x 41 map and the 4-objective run.
 
 use std::hint::black_box;
 
@@ -17,6 +17,7 @@ use pkm_pathplace::orthoglide::{
 use pkm_pathplace::{
     Bound, Objective, Placement, PlacementVariables, Sense, ToolPath, place_mono, place_multi, scan,
 };
+use pkm_stiffness::OrthoglideStiffness;
 
 fn evaluation(c: &mut Criterion) {
     let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
@@ -25,6 +26,12 @@ fn evaluation(c: &mut Criterion) {
     group.sample_size(50);
     group.bench_function("rectangle_0.03x0.06_1kHz", |b| {
         b.iter(|| problem.evaluate(black_box(&placement)).unwrap())
+    });
+    let stiff = problem
+        .clone()
+        .with_stiffness(OrthoglideStiffness::assumed_3axis().unwrap());
+    group.bench_function("rectangle_with_stiffness", |b| {
+        b.iter(|| stiff.evaluate(black_box(&placement)).unwrap())
     });
     let model = OrthoglideDynamics::orthoglide_3axis().unwrap();
     let states = problem.path().states().to_vec();

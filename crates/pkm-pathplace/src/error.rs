@@ -55,6 +55,16 @@ pub enum PathPlaceError {
         /// The orienter model's error.
         source: DynamicsError,
     },
+    /// The stiffness model failed at a sample (e.g. a singular configuration).
+    #[error("stiffness at sample {sample} (t = {time} s): {source}")]
+    Stiffness {
+        /// Index of the sample.
+        sample: usize,
+        /// Its time (s).
+        time: f64,
+        /// The stiffness model's error.
+        source: pkm_stiffness::StiffnessError,
+    },
     /// A CSV file of path points could not be read.
     #[error("CSV path, record {record}: {reason}")]
     Csv {

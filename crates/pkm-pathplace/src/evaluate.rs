@@ -2,6 +2,8 @@
 //! electric energy (4.10)-(4.11), shaking-force indices (4.13)-(4.16), peak torque (4.18)
 //! and the constraints (4.20).
 
+use std::sync::Arc;
+
 use nalgebra::Vector3;
 use pkm_dynamics::{ExternalWrench, MotionState, cutting_wrench};
 use pkm_kinematics::indices::inverse_condition_number;
@@ -10,7 +12,7 @@ use pkm_kinematics::{KinematicsError, Mechanism, WorkingMode};
 use pkm_motors::{DriveChain, EnergyBreakdown, MotorMap, Regeneration};
 
 use crate::error::{PathPlaceError, Result};
-use crate::model::{ActuatorLimits, CuttingLoad, PlacementDynamics};
+use crate::model::{ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementStiffness};
 use crate::path::PathSamples;
 use crate::variables::{PlacementVariables, placement_of};
 
@@ -75,12 +77,28 @@ pub struct PlacementReport {
     /// kinematic Jacobian along the path (beyond the thesis, a manipulability objective);
     /// `None` unless the problem computes it ([`PlacementProblem::with_conditioning`]).
     pub min_inverse_condition: Option<f64>,
+    /// Stiffness along the path (beyond the thesis); `None` unless the problem has a stiffness
+    /// model ([`PlacementProblem::with_stiffness`]).
+    pub stiffness: Option<PathStiffness>,
     /// Constraint values `g <= 0` of (4.20), normalized: per joint, lower range, upper
     /// range (by the range width), rate and torque (by their limits); `4 n` values for `n`
     /// actuators.
     pub constraints: Vec<f64>,
     /// The violated limits (empty when feasible).
     pub violations: Vec<Violation>,
+}
+
+/// The stiffness of the machine along a placed path, from the translational stiffness of
+/// the tool point at every sample ([`PlacementStiffness`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct PathStiffness {
+    /// Smallest eigenvalue of the translational stiffness `K_t` over the samples (N/m): the
+    /// worst force per unit deflection met along the path.
+    pub min_stiffness: f64,
+    /// Largest deflection `|C_t f|` (m) of the tool point under the process force `f` of
+    /// each sample (the cutting load); 0 without one.
+    pub max_deflection: f64,
 }
 
 impl PlacementReport {
@@ -180,6 +198,7 @@ pub struct PlacementProblem<D> {
     cutting: Option<CuttingLoad>,
     regeneration: Regeneration,
     conditioning: bool,
+    stiffness: Option<Arc<dyn PlacementStiffness>>,
 }
 
 impl<D: PlacementDynamics> PlacementProblem<D> {
@@ -208,6 +227,7 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             cutting: None,
             regeneration: Regeneration::Recovered,
             conditioning: false,
+            stiffness: None,
         })
     }
 
@@ -232,6 +252,18 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
     #[must_use]
     pub fn with_conditioning(mut self, on: bool) -> Self {
         self.conditioning = on;
+        self
+    }
+
+    /// The same problem, computing the stiffness along the path with `model`
+    /// ([`PlacementReport::stiffness`], needed by
+    /// [`Objective::Compliance`](crate::Objective::Compliance) and
+    /// [`Objective::Deflection`](crate::Objective::Deflection)); the model must describe the
+    /// same machine (e.g. `OrthoglideStiffness` for `OrthoglideDynamics`). It costs one
+    /// stiffness evaluation per sample.
+    #[must_use]
+    pub fn with_stiffness(mut self, model: impl PlacementStiffness + 'static) -> Self {
+        self.stiffness = Some(Arc::new(model));
         self
     }
 
@@ -312,6 +344,19 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
                 acc.conditioning = acc.conditioning.min(inverse_condition_number(&j));
             }
             let wrench = load(k, &state)?;
+            if let Some(model) = &self.stiffness {
+                let t = model
+                    .translational_stiffness(state.x(), state.q())
+                    .map_err(|source| PathPlaceError::Stiffness {
+                        sample: k,
+                        time: s.time,
+                        source,
+                    })?;
+                acc.min_stiffness = acc.min_stiffness.min(t.min_stiffness);
+                if let Some(w) = &wrench {
+                    acc.max_deflection = acc.max_deflection.max(t.deflection(&w.force()).norm());
+                }
+            }
             let (sample, limbs) = self
                 .dynamics
                 .evaluate_placement(&state, wrench.as_slice())?;
@@ -348,6 +393,10 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             peak_rate: actuators.rate,
             peak_torque: actuators.torque,
             min_inverse_condition: self.conditioning.then_some(acc.conditioning),
+            stiffness: self.stiffness.as_ref().map(|_| PathStiffness {
+                min_stiffness: acc.min_stiffness,
+                max_deflection: acc.max_deflection,
+            }),
             constraints: actuators.constraints,
             violations: actuators.violations,
         })
@@ -396,12 +445,14 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
     }
 }
 
-/// Running extremes of the shaking forces and the conditioning along the path.
+/// Running extremes of the shaking forces, the conditioning and the stiffness along the path.
 struct Accumulator {
     limb_min: [Vector3<f64>; 3],
     limb_max: [Vector3<f64>; 3],
     shaking_max: f64,
     conditioning: f64,
+    min_stiffness: f64,
+    max_deflection: f64,
 }
 
 impl Default for Accumulator {
@@ -411,6 +462,8 @@ impl Default for Accumulator {
             limb_max: [Vector3::repeat(f64::NEG_INFINITY); 3],
             shaking_max: 0.0,
             conditioning: 1.0,
+            min_stiffness: f64::INFINITY,
+            max_deflection: 0.0,
         }
     }
 }

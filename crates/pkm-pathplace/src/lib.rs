@@ -17,7 +17,9 @@
 //!   4.13-4.16); [`place_multi`]: the 4-objective placement (4.30) by NSGA-III with the
 //!   min/max table of Table 4.6 and the correlation matrix of fig. 4.22; beyond the thesis,
 //!   [`Objective::Conditioning`] (the worst condition number of the Jacobian along the
-//!   path) as a further objective;
+//!   path), [`Objective::Compliance`] and [`Objective::Deflection`] (the stiffness along the
+//!   path, from a [`PlacementStiffness`] model such as `pkm-stiffness`'
+//!   `OrthoglideStiffness`) as further objectives;
 //! * [`five_axis`] (beyond the thesis): [`FiveAxisProblem`], a 5-axis [`ToolPath`] (tool tip
 //!   and tool direction) placed on a translational arm carrying a 2-dof wrist
 //!   ([`OrienterDynamics`]), e.g. the Orthoglide 5-axis; the searches take any
@@ -65,9 +67,11 @@ pub mod study;
 pub mod variables;
 
 pub use error::{PathPlaceError, Result};
-pub use evaluate::{Placement, PlacementProblem, PlacementReport, Violation};
+pub use evaluate::{PathStiffness, Placement, PlacementProblem, PlacementReport, Violation};
 pub use five_axis::{FiveAxisProblem, Orienter, OrienterDynamics, ToolPath};
-pub use model::{ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementSample};
+pub use model::{
+    ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementSample, PlacementStiffness,
+};
 pub use optimize::{
     Extremes, FourObjectives, MonoResult, MultiResult, Objective, Sense, SingleObjective,
     place_mono, place_multi, scan,

@@ -7,6 +7,8 @@ use pkm_dynamics::{
     CuttingForces, DynamicsError, DynamicsSample, ExternalWrench, InverseDynamics, MotionState,
     OrthoglideDynamics,
 };
+use pkm_kinematics::Vector;
+use pkm_stiffness::{OrthoglideStiffness, StiffnessError, TranslationalStiffness};
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
 
@@ -47,6 +49,33 @@ impl PlacementDynamics for OrthoglideDynamics {
     ) -> std::result::Result<PlacementSample, DynamicsError> {
         let s = self.evaluate_with_leg_forces(state, wrenches)?;
         Ok((s.dynamics, Some(s.leg_shaking_forces)))
+    }
+}
+
+/// A stiffness model of the machine, for the stiffness along the path (beyond the thesis,
+/// its future work of sec. 4.5): the translational stiffness of the tool point at an
+/// assembled configuration.
+pub trait PlacementStiffness: Send + Sync + std::fmt::Debug {
+    /// The translational stiffness of the tool point at the operational position `x` (m)
+    /// and the joints `q`.
+    ///
+    /// # Errors
+    /// Those of the stiffness model (e.g. a singular or unassembled configuration).
+    fn translational_stiffness(
+        &self,
+        x: &Vector3<f64>,
+        q: &Vector<3>,
+    ) -> std::result::Result<TranslationalStiffness, StiffnessError>;
+}
+
+/// [`OrthoglideStiffness::translational`]: the closed-form VJM of `pkm-stiffness`.
+impl PlacementStiffness for OrthoglideStiffness {
+    fn translational_stiffness(
+        &self,
+        x: &Vector3<f64>,
+        q: &Vector<3>,
+    ) -> std::result::Result<TranslationalStiffness, StiffnessError> {
+        self.translational(x, q)
     }
 }
 

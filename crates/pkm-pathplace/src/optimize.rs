@@ -25,6 +25,12 @@ pub enum Objective {
     /// of the inverse kinematic Jacobian along the path (eq. 2.3),
     /// `1 / PlacementReport::min_inverse_condition`, >= 1: the worst kinematic isotropy met.
     Conditioning,
+    /// Beyond the thesis (sec. 4.5): the worst translational compliance along the path,
+    /// `1 / PathStiffness::min_stiffness` (m/N), minimized to keep the machine stiff.
+    Compliance,
+    /// Beyond the thesis: the largest deflection of the tool point under the cutting load
+    /// along the path, `PathStiffness::max_deflection` (m).
+    Deflection,
 }
 
 impl Objective {
@@ -36,8 +42,9 @@ impl Objective {
         Self::MaxTorque,
     ];
 
-    /// Position in [`PlacementReport::objectives`] (4 for [`Objective::Conditioning`],
-    /// which is not one of the four of (4.30)).
+    /// Position in [`PlacementReport::objectives`] (4, 5 and 6 for
+    /// [`Objective::Conditioning`], [`Objective::Compliance`] and [`Objective::Deflection`],
+    /// which are not among the four of (4.30)).
     #[must_use]
     pub fn index(self) -> usize {
         match self {
@@ -46,26 +53,45 @@ impl Objective {
             Self::ShakingMax => 2,
             Self::MaxTorque => 3,
             Self::Conditioning => 4,
+            Self::Compliance => 5,
+            Self::Deflection => 6,
         }
     }
 
-    /// The objective's value in `report`, the energy under `mode` (J, N, N, N m, or the
-    /// dimensionless `kappa`; `+inf` at a singular posture).
+    /// The objective's value in `report`, the energy under `mode` (J, N, N, N m, the
+    /// dimensionless `kappa`, m/N or m; `+inf` at a singular posture).
     ///
     /// # Errors
     /// [`PathPlaceError::InvalidParameter`] for [`Objective::Conditioning`] when the report
     /// has no conditioning (see
-    /// [`PlacementProblem::with_conditioning`](crate::PlacementProblem::with_conditioning)).
+    /// [`PlacementProblem::with_conditioning`](crate::PlacementProblem::with_conditioning)),
+    /// and for [`Objective::Compliance`] and [`Objective::Deflection`] when it has no
+    /// stiffness (see
+    /// [`PlacementProblem::with_stiffness`](crate::PlacementProblem::with_stiffness)).
     pub fn value(self, report: &PlacementReport, mode: pkm_motors::Regeneration) -> Result<f64> {
+        let missing = |name, reason| PathPlaceError::InvalidParameter {
+            name,
+            value: self.index() as f64,
+            reason,
+        };
         match self {
-            Self::Conditioning => report.min_inverse_condition.map(|c| 1.0 / c).ok_or(
-                PathPlaceError::InvalidParameter {
-                    name: "objective Conditioning",
-                    value: 4.0,
-                    reason: "needs a problem with conditioning on (PlacementProblem::with_conditioning)",
-                },
-            ),
-            _ => Ok(report.objectives(mode)[self.index()]),
+            Self::Energy | Self::ShakingVariation | Self::ShakingMax | Self::MaxTorque => {
+                Ok(report.objectives(mode)[self.index()])
+            }
+            Self::Conditioning => report.min_inverse_condition.map(|c| 1.0 / c).ok_or(missing(
+                "objective Conditioning",
+                "needs a problem with conditioning on (PlacementProblem::with_conditioning)",
+            )),
+            Self::Compliance | Self::Deflection => {
+                let s = report.stiffness.ok_or(missing(
+                    "objective Compliance/Deflection",
+                    "needs a problem with a stiffness model (PlacementProblem::with_stiffness)",
+                ))?;
+                Ok(match self {
+                    Self::Compliance => 1.0 / s.min_stiffness,
+                    _ => s.max_deflection,
+                })
+            }
         }
     }
 }

@@ -440,6 +440,8 @@ fn objective_label(o: Objective) -> &'static str {
         Objective::ShakingMax => "I_f [N]",
         Objective::MaxTorque => "tau_max [N m]",
         Objective::Conditioning => "kappa_max [-]",
+        Objective::Compliance => "1/k_min [m/N]",
+        Objective::Deflection => "delta_max [m]",
     }
 }
 
