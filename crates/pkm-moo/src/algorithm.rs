@@ -12,10 +12,12 @@ use rand_chacha::ChaCha8Rng;
 use crate::error::{MooError, Result};
 use crate::indicators::hypervolume;
 use crate::operators::{PolynomialMutation, Sbx};
-use crate::problem::{Individual, Problem, Variable, check_variables, evaluate_batch};
+use crate::problem::{
+    Individual, Problem, Variable, VariableKind, check_variables, evaluate_batch,
+};
 use crate::sampling::Sampling;
 use crate::sorting::{dominates, non_dominated};
-use crate::survival::{Normalization, Survivors, rank_and_crowding, reference_directions};
+use crate::survival::{Normalization, Selection, rank_and_crowding, reference_directions};
 
 /// The identity hasher for keys that are already well-mixed 64-bit fingerprints.
 #[derive(Default)]
@@ -35,15 +37,31 @@ impl Hasher for Prehashed {
     }
 }
 
-/// 64-bit fingerprint of a decision vector (`-0.0` taken as `0.0`): a multiply-rotate chain
-/// over the bit patterns (as FxHash), then the SplitMix64 finalizer so that every bit of the
+/// 64-bit fingerprint of a decision vector (`-0.0` taken as `0.0`): four multiply-rotate
+/// chains (as FxHash) over the bit patterns of every fourth value, which run in parallel,
+/// folded into one by the same step, then the SplitMix64 finalizer so that every bit of the
 /// result depends on every input bit. Two different vectors share it with negligible
 /// probability, in which case one offspring is dropped as a duplicate: harmless.
 fn fingerprint(x: &[f64]) -> u64 {
-    let mut h = 0x9e37_79b9_7f4a_7c15u64;
-    for v in x {
-        h = (h.rotate_left(5) ^ (v + 0.0).to_bits()).wrapping_mul(0x517c_c1b7_2722_0a95);
+    const K: u64 = 0x517c_c1b7_2722_0a95;
+    let step = |h: u64, w: u64| (h.rotate_left(5) ^ w).wrapping_mul(K);
+    let mut lanes = [
+        0x9e37_79b9_7f4a_7c15u64,
+        0x6a09_e667_f3bc_c908,
+        0xbb67_ae85_84ca_a73b,
+        0x3c6e_f372_fe94_f82b,
+    ];
+    let chunks = x.chunks_exact(4);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for (h, v) in lanes.iter_mut().zip(c) {
+            *h = step(*h, (v + 0.0).to_bits());
+        }
     }
+    for (h, v) in lanes.iter_mut().zip(tail) {
+        *h = step(*h, (v + 0.0).to_bits());
+    }
+    let h = lanes.into_iter().fold(x.len() as u64, step);
     let z = (h ^ (h >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
     let z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
     z ^ (z >> 31)
@@ -371,8 +389,11 @@ pub struct Run<'p, P: Problem + ?Sized> {
     algorithm: Algorithm,
     state: State,
     offspring: Vec<Individual>,
-    /// Objectives of the front after the last step (recomputed from `state` if `None`).
-    last_front: Option<Vec<Vec<f64>>>,
+    /// Objectives of the front after the last step, `n_obj` per member (recomputed from
+    /// `state` if `None`).
+    last_front: Option<Vec<f64>>,
+    /// Decision vectors no longer used, whose buffers the next offspring reuse.
+    spare: Vec<Vec<f64>>,
 }
 
 impl<'p, P: Problem + ?Sized> Run<'p, P> {
@@ -418,8 +439,10 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             normalization,
             movement: Vec::new(),
         };
-        let survivors = survive(&algorithm, &mut state, pop);
-        state.set(survivors);
+        let selection = survive(&algorithm, &mut state, &pop);
+        let first_offspring = pop.len();
+        let mut spare = Vec::new();
+        state.install(pop, first_offspring, selection, &mut spare);
         state.elapsed_seconds = start.elapsed().as_secs_f64();
         Ok(Self {
             problem,
@@ -430,6 +453,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             state,
             offspring: Vec::new(),
             last_front: None,
+            spare,
         })
     }
 
@@ -454,6 +478,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             state: checkpoint.state,
             offspring: Vec::new(),
             last_front: None,
+            spare: Vec::new(),
         })
     }
 
@@ -471,6 +496,8 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
     /// Runs one generation: mating, parallel evaluation of the offspring, survival.
     pub fn step(&mut self) {
         let start = Instant::now();
+        let previous = std::mem::take(&mut self.offspring);
+        self.spare.extend(previous.into_iter().map(|i| i.x));
         let xs = self.mate();
         let off = evaluate_batch(self.problem, xs);
         self.state.n_evaluations += off.len();
@@ -480,14 +507,20 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
             .take()
             .unwrap_or_else(|| self.state.front_objectives());
         let mut merged = std::mem::take(&mut self.state.population);
-        merged.extend(off.iter().cloned());
-        let survivors = survive(&self.algorithm, &mut self.state, merged);
-        self.state.set(survivors);
+        let first_offspring = merged.len();
+        merged.extend(off);
+        let selection = survive(&self.algorithm, &mut self.state, &merged);
+        self.offspring = self
+            .state
+            .install(merged, first_offspring, selection, &mut self.spare);
+        // as many buffers as the next mating can use (survival may keep fewer members)
+        self.spare.truncate(self.algorithm.operators().pop_size);
         let after = self.state.front_objectives();
-        self.state.movement.push(movement(&before, &after));
+        self.state
+            .movement
+            .push(movement(&before, &after, self.n_obj));
         self.last_front = Some(after);
         self.state.generation += 1;
-        self.offspring = off;
         self.state.elapsed_seconds += start.elapsed().as_secs_f64();
     }
 
@@ -574,6 +607,7 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
     fn mate(&mut self) -> Vec<Vec<f64>> {
         let ops = self.algorithm.operators();
         let n_off = ops.pop_size;
+        let n_var = self.vars.len();
         let rng = &mut self.state.rng;
         let pop = &self.state.population;
         let n = pop.len();
@@ -584,16 +618,25 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
         }
         let mut off: Vec<Vec<f64>> = Vec::with_capacity(n_off);
         let mut perm: Vec<usize> = (0..n).collect();
+        let mut competitors = Vec::with_capacity(4 * n_off.div_ceil(2) + n);
+        let mut winners = Vec::with_capacity(2 * n_off.div_ceil(2));
+        // the children of one round, `n_var` values each, and the order they are taken in
+        let mut children: Vec<f64> = Vec::with_capacity(2 * n_off.div_ceil(2) * n_var);
+        let mut order: Vec<usize> = Vec::with_capacity(2 * n_off.div_ceil(2));
+        // the operators keep real variables within their bounds; integers need rounding
+        let integers: Vec<usize> = (0..n_var)
+            .filter(|&j| self.vars[j].kind == VariableKind::Integer)
+            .collect();
         for _ in 0..MAX_MATING_ROUNDS {
             let remaining = n_off - off.len();
             let n_matings = remaining.div_ceil(2);
             // 2 parents x 2 competitors per mating, drawn from concatenated permutations
-            let mut competitors = Vec::with_capacity(4 * n_matings + n);
+            competitors.clear();
             while competitors.len() < 4 * n_matings {
                 perm.shuffle(rng);
                 competitors.extend_from_slice(&perm);
             }
-            let mut winners = Vec::with_capacity(2 * n_matings);
+            winners.clear();
             for c in competitors[..4 * n_matings].chunks_exact(2) {
                 let w = match &self.algorithm {
                     Algorithm::Nsga2(_) => {
@@ -603,26 +646,36 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
                 };
                 winners.push(w);
             }
-            let mut children = Vec::with_capacity(2 * n_matings);
-            for pair in winners.chunks_exact(2) {
-                for mut c in ops
-                    .crossover
-                    .cross(&self.vars, &pop[pair[0]].x, &pop[pair[1]].x, rng)
-                {
-                    ops.mutation.mutate(&self.vars, &mut c, rng);
-                    for (ci, v) in c.iter_mut().zip(&self.vars) {
-                        *ci = v.repair(*ci);
+            children.clear();
+            children.resize(2 * n_matings * n_var, 0.0);
+            for (pair, kids) in winners
+                .chunks_exact(2)
+                .zip(children.chunks_exact_mut(2 * n_var))
+            {
+                let (c1, c2) = kids.split_at_mut(n_var);
+                let parents = [pop[pair[0]].x.as_slice(), &pop[pair[1]].x];
+                ops.crossover
+                    .cross(&self.vars, parents, [&mut *c1, &mut *c2], rng);
+                for c in [c1, c2] {
+                    ops.mutation.mutate(&self.vars, c, rng);
+                    for &j in &integers {
+                        c[j] = self.vars[j].repair(c[j]);
                     }
-                    children.push(c);
                 }
             }
-            if children.len() > remaining {
-                children.shuffle(rng);
-                children.truncate(remaining);
+            order.clear();
+            order.extend(0..2 * n_matings);
+            if order.len() > remaining {
+                order.shuffle(rng);
+                order.truncate(remaining);
             }
-            for c in children {
-                if !ops.eliminate_duplicates || seen.insert(fingerprint(&c)) {
-                    off.push(c);
+            for &k in &order {
+                let c = &children[k * n_var..(k + 1) * n_var];
+                if !ops.eliminate_duplicates || seen.insert(fingerprint(c)) {
+                    let mut x = self.spare.pop().unwrap_or_default();
+                    x.clear();
+                    x.extend_from_slice(c);
+                    off.push(x);
                 }
             }
             if off.len() >= n_off {
@@ -634,24 +687,60 @@ impl<'p, P: Problem + ?Sized> Run<'p, P> {
 }
 
 impl State {
-    /// Objectives of the feasible non-dominated members (rank 0 of the last survival).
-    fn front_objectives(&self) -> Vec<Vec<f64>> {
+    /// Objectives of the feasible non-dominated members (rank 0 of the last survival), one
+    /// member after the other.
+    fn front_objectives(&self) -> Vec<f64> {
         self.population
             .iter()
             .zip(&self.rank)
             .filter(|(_, r)| **r == 0)
-            .map(|(i, _)| i.f.clone())
+            .flat_map(|(i, _)| i.f.iter().copied())
             .collect()
     }
 
-    fn set(&mut self, s: Survivors) {
-        self.population = s.population;
-        self.rank = s.rank;
-        self.crowding = s.crowding;
+    /// Makes the members of `merged` chosen by `selection` the population (in the order of
+    /// the selection) and returns the members from `first_offspring` on (the offspring, in
+    /// their order). Selected offspring are copied into the buffers of unselected parents;
+    /// the decision vectors of the parents left over go to `spare`.
+    fn install(
+        &mut self,
+        mut merged: Vec<Individual>,
+        first_offspring: usize,
+        selection: Selection,
+        spare: &mut Vec<Vec<f64>>,
+    ) -> Vec<Individual> {
+        let mut selected = vec![false; merged.len()];
+        for &i in &selection.index {
+            selected[i] = true;
+        }
+        let mut free: Vec<Individual> = (0..first_offspring)
+            .filter(|&i| !selected[i])
+            .map(|i| std::mem::replace(&mut merged[i], Individual::vacant()))
+            .collect();
+        let offspring = (first_offspring..merged.len())
+            .map(|i| {
+                if selected[i] {
+                    let mut copy = free.pop().unwrap_or_else(Individual::vacant);
+                    copy.clone_from(&merged[i]);
+                    copy
+                } else {
+                    std::mem::replace(&mut merged[i], Individual::vacant())
+                }
+            })
+            .collect();
+        self.population = selection
+            .index
+            .iter()
+            .map(|&i| std::mem::replace(&mut merged[i], Individual::vacant()))
+            .collect();
+        self.rank = selection.rank;
+        self.crowding = selection.crowding;
+        spare.extend(free.into_iter().map(|i| i.x));
+        offspring
     }
 }
 
-fn survive(algorithm: &Algorithm, state: &mut State, pop: Vec<Individual>) -> Survivors {
+fn survive(algorithm: &Algorithm, state: &mut State, pop: &[Individual]) -> Selection {
     match algorithm {
         Algorithm::Nsga2(a) => rank_and_crowding(pop, a.pop_size, &mut state.rng),
         Algorithm::Nsga3(a) => {
@@ -715,22 +804,23 @@ fn smaller(a: usize, va: f64, b: usize, vb: f64, rng: &mut ChaCha8Rng) -> usize 
     }
 }
 
-/// Movement between two fronts, in objectives normalized by the union's ideal and nadir
-/// points: the largest shift of the ideal and nadir points and (up to 4 objectives) the
-/// change of the hypervolume with reference point 1.1 in every objective, relative to
-/// `1.1^m`.
-fn movement(before: &[Vec<f64>], after: &[Vec<f64>]) -> f64 {
-    if before.is_empty() && after.is_empty() {
+/// Movement between two fronts (`m` objectives per member, one member after the other),
+/// in objectives normalized by the union's ideal and nadir points: the largest shift of the
+/// ideal and nadir points and (up to 4 objectives) the change of the hypervolume with
+/// reference point 1.1 in every objective, relative to `1.1^m`.
+fn movement(before: &[f64], after: &[f64], m: usize) -> f64 {
+    if m == 0 || (before.is_empty() && after.is_empty()) {
         return 0.0;
     }
     if before.is_empty() || after.is_empty() {
         return f64::INFINITY;
     }
-    let m = after[0].len();
-    let bounds = |set: &[Vec<f64>], j: usize| {
+    let bounds = |set: &[f64], j: usize| {
         set.iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), p| {
-                (l.min(p[j]), h.max(p[j]))
+            .skip(j)
+            .step_by(m)
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| {
+                (l.min(v), h.max(v))
             })
     };
     let mut shift = 0.0f64;
@@ -745,8 +835,8 @@ fn movement(before: &[Vec<f64>], after: &[Vec<f64>]) -> f64 {
     }
     if m <= 4 {
         // normalized points, one flat buffer per front
-        let norm = |set: &[Vec<f64>]| -> Vec<f64> {
-            set.iter()
+        let norm = |set: &[f64]| -> Vec<f64> {
+            set.chunks_exact(m)
                 .flat_map(|p| (0..m).map(|j| (p[j] - lo[j]) / range[j]))
                 .collect()
         };

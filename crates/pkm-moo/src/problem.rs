@@ -149,7 +149,7 @@ pub trait Problem: Sync {
 }
 
 /// An evaluated point: decision vector, objectives, constraints, violation, failure reason.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Individual {
     /// Decision vector.
@@ -167,7 +167,40 @@ pub struct Individual {
     pub failure: Option<String>,
 }
 
+/// Written out because the derived `clone_from` would allocate new vectors instead of
+/// reusing those of the target (the generational loop copies surviving offspring this way).
+impl Clone for Individual {
+    fn clone(&self) -> Self {
+        Self {
+            x: self.x.clone(),
+            f: self.f.clone(),
+            g: self.g.clone(),
+            cv: self.cv,
+            failure: self.failure.clone(),
+        }
+    }
+
+    fn clone_from(&mut self, source: &Self) {
+        self.x.clone_from(&source.x);
+        self.f.clone_from(&source.f);
+        self.g.clone_from(&source.g);
+        self.cv = source.cv;
+        self.failure.clone_from(&source.failure);
+    }
+}
+
 impl Individual {
+    /// An individual with empty vectors (no allocation), a placeholder for one moved out.
+    pub(crate) fn vacant() -> Self {
+        Self {
+            x: Vec::new(),
+            f: Vec::new(),
+            g: Vec::new(),
+            cv: f64::INFINITY,
+            failure: None,
+        }
+    }
+
     /// `true` if the evaluation succeeded and every constraint holds (`CV == 0`).
     pub fn is_feasible(&self) -> bool {
         self.cv == 0.0 && self.failure.is_none()

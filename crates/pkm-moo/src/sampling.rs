@@ -75,11 +75,13 @@ impl Sampling {
 
 /// Maps a point of the unit cube to the variable bounds (rounding integer variables; the
 /// integer range is widened by 1/2 on each side so that every integer is equally likely).
+/// Real values are clamped too: `lower + u (upper - lower)` may round past `upper`, and the
+/// operators rely on parents within the bounds.
 pub fn to_bounds(vars: &[Variable], u: &[f64]) -> Vec<f64> {
     u.iter()
         .zip(vars)
         .map(|(&ui, v)| match v.kind {
-            crate::problem::VariableKind::Real => v.lower + ui * (v.upper - v.lower),
+            crate::problem::VariableKind::Real => v.repair(v.lower + ui * (v.upper - v.lower)),
             crate::problem::VariableKind::Integer => {
                 v.repair(v.lower - 0.5 + ui * (v.upper - v.lower + 1.0))
             }

@@ -3,10 +3,31 @@
 use std::cmp::Ordering;
 use std::collections::BTreeMap;
 
-/// Order-preserving map of a non-NaN `f64` to `u64` (for ordered maps keyed by floats).
+/// Order-preserving map of a non-NaN `f64` to `u64` (for ordered maps keyed by floats;
+/// `-0.0` and `0.0` share a key).
 pub(crate) fn ordered_key(x: f64) -> u64 {
-    let b = (x + 0.0).to_bits();
+    total_key(x + 0.0)
+}
+
+/// Map of an `f64` to `u64` that orders as [`f64::total_cmp`] (`-0.0` before `0.0`, NaNs at
+/// the ends): sorting `(total_key(v), i)` pairs without stability equals a stable sort of the
+/// indices `i` by `v`, and is faster.
+#[inline]
+pub(crate) fn total_key(x: f64) -> u64 {
+    let b = x.to_bits();
     if b >> 63 == 1 { !b } else { b | (1 << 63) }
+}
+
+/// The inverse of [`total_key`].
+#[inline]
+pub(crate) fn from_total_key(k: u64) -> f64 {
+    f64::from_bits(if k >> 63 == 1 { k & !(1 << 63) } else { !k })
+}
+
+/// [`total_key`]s of `(a, b)` in one `u128` that orders the pairs lexicographically.
+#[inline]
+pub(crate) fn pair_key(a: f64, b: f64) -> u128 {
+    (u128::from(total_key(a)) << 64) | u128::from(total_key(b))
 }
 
 /// `true` if `a` Pareto-dominates `b` (minimization): `a_i <= b_i` for all `i` and
@@ -80,17 +101,19 @@ fn array<const M: usize>(p: &[f64]) -> [f64; M] {
     a
 }
 
-/// Indices of `points` in lexicographic order, equal points in index order: a sort on the
-/// first objective, then a stable lexicographic sort of each run of ties.
+/// Indices of `points` in lexicographic order ([`f64::total_cmp`] in each objective), equal
+/// points in index order: a sort on the first two objectives (keys and indices), then, with
+/// more objectives, a stable lexicographic sort of each run of ties.
 fn lexicographic_order<T: AsRef<[f64]>>(points: &[T]) -> Vec<usize> {
-    let first = |i: usize| points[i].as_ref().first().copied().unwrap_or(0.0);
-    let mut keyed: Vec<(u64, usize)> = (0..points.len())
-        .map(|i| (ordered_key(first(i)), i))
+    let value = |i: usize, j: usize| points[i].as_ref().get(j).copied().unwrap_or(0.0);
+    let mut keyed: Vec<(u128, usize)> = (0..points.len())
+        .map(|i| (pair_key(value(i, 0), value(i, 1)), i))
         .collect();
     keyed.sort_unstable();
     let mut order: Vec<usize> = keyed.iter().map(|&(_, i)| i).collect();
+    let more = points.first().is_some_and(|p| p.as_ref().len() > 2);
     let mut start = 0;
-    while start < order.len() {
+    while more && start < order.len() {
         let k = keyed[start].0;
         let end = start + keyed[start..].partition_point(|&(j, _)| j == k);
         if end - start > 1 {
@@ -380,18 +403,23 @@ pub fn crowding_distance<T: AsRef<[f64]>>(front: &[T]) -> Vec<f64> {
     }
     let m = front[0].as_ref().len();
     let mut cd = vec![0.0; n];
-    let mut idx: Vec<usize> = (0..n).collect();
+    // (key of the value, index) sorted: the indices in increasing order of the objective,
+    // ties in index order
+    let mut sorted: Vec<(u64, usize)> = Vec::with_capacity(n);
     for j in 0..m {
         let v = |i: usize| front[i].as_ref()[j];
-        idx.sort_by(|&a, &b| v(a).total_cmp(&v(b)));
-        let range = v(idx[n - 1]) - v(idx[0]);
+        sorted.clear();
+        sorted.extend((0..n).map(|i| (total_key(v(i)), i)));
+        sorted.sort_unstable();
+        let (first, last) = (sorted[0].1, sorted[n - 1].1);
+        let range = v(last) - v(first);
         if range <= 0.0 || !range.is_finite() {
             continue;
         }
-        cd[idx[0]] = f64::INFINITY;
-        cd[idx[n - 1]] = f64::INFINITY;
-        for w in idx.windows(3) {
-            cd[w[1]] += (v(w[2]) - v(w[0])) / range;
+        cd[first] = f64::INFINITY;
+        cd[last] = f64::INFINITY;
+        for w in sorted.windows(3) {
+            cd[w[1].1] += (v(w[2].1) - v(w[0].1)) / range;
         }
     }
     for c in &mut cd {
@@ -460,6 +488,37 @@ mod tests {
                 })
                 .collect();
             proptest::prop_assert_eq!(ranks(&pts), naive_ranks(&pts));
+        }
+    }
+
+    #[test]
+    fn total_key_orders_as_total_cmp() {
+        let v = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -1.0,
+            -f64::MIN_POSITIVE,
+            -0.0,
+            0.0,
+            5e-324,
+            1.0,
+            f64::INFINITY,
+            f64::NAN,
+            -f64::NAN,
+        ];
+        for a in v {
+            assert_eq!(from_total_key(total_key(a)).to_bits(), a.to_bits());
+            for b in v {
+                assert_eq!(
+                    total_key(a).cmp(&total_key(b)),
+                    a.total_cmp(&b),
+                    "{a} vs {b}"
+                );
+                for c in v {
+                    let lex = a.total_cmp(&b).then(c.total_cmp(&a));
+                    assert_eq!(pair_key(a, c).cmp(&pair_key(b, a)), lex);
+                }
+            }
         }
     }
 

@@ -4,12 +4,13 @@ use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 
 use crate::problem::Individual;
-use crate::sorting::{crowding_distance, non_dominated_sort};
+use crate::sorting::{crowding_distance, non_dominated_sort, total_key};
 
-/// Survivors of one selection, with the rank and crowding distance of each (infeasible
-/// survivors get rank `usize::MAX` and crowding 0; NSGA-III survivors crowding 0).
-pub(crate) struct Survivors {
-    pub population: Vec<Individual>,
+/// The outcome of one selection: indices of the survivors in the merged population, with
+/// the rank and crowding distance of each (infeasible survivors get rank `usize::MAX` and
+/// crowding 0; NSGA-III survivors crowding 0).
+pub(crate) struct Selection {
+    pub index: Vec<usize>,
     pub rank: Vec<usize>,
     pub crowding: Vec<f64>,
 }
@@ -23,21 +24,21 @@ fn split_by_feasibility(pop: &[Individual]) -> (Vec<usize>, Vec<usize>) {
     (feas, infeas)
 }
 
-fn assemble(pop: Vec<Individual>, chosen: Vec<(usize, usize, f64)>) -> Survivors {
-    let mut slots: Vec<Option<Individual>> = pop.into_iter().map(Some).collect();
-    let mut out = Survivors {
-        population: Vec::new(),
-        rank: Vec::new(),
-        crowding: Vec::new(),
-    };
-    for (i, r, c) in chosen {
-        if let Some(ind) = slots[i].take() {
-            out.population.push(ind);
+impl Selection {
+    /// Unzips `(index, rank, crowding)` triples.
+    fn from_chosen(chosen: Vec<(usize, usize, f64)>) -> Self {
+        let mut out = Self {
+            index: Vec::with_capacity(chosen.len()),
+            rank: Vec::with_capacity(chosen.len()),
+            crowding: Vec::with_capacity(chosen.len()),
+        };
+        for (i, r, c) in chosen {
+            out.index.push(i);
             out.rank.push(r);
             out.crowding.push(c);
         }
+        out
     }
-    out
 }
 
 /// Indices sorted by decreasing `values`, ties broken at random (pymoo's
@@ -45,18 +46,24 @@ fn assemble(pop: Vec<Individual>, chosen: Vec<(usize, usize, f64)>) -> Survivors
 fn randomized_argsort_desc(values: &[f64], rng: &mut ChaCha8Rng) -> Vec<usize> {
     let mut idx: Vec<usize> = (0..values.len()).collect();
     idx.shuffle(rng);
-    idx.sort_by(|&a, &b| values[b].total_cmp(&values[a]));
-    idx
+    // a stable sort of the shuffled indices by decreasing value, as (key, position) pairs
+    let mut keyed: Vec<(u64, usize)> = idx
+        .iter()
+        .enumerate()
+        .map(|(pos, &i)| (!total_key(values[i]), pos))
+        .collect();
+    keyed.sort_unstable();
+    keyed.into_iter().map(|(_, pos)| idx[pos]).collect()
 }
 
 /// NSGA-II survival (Deb et al. 2002): feasible points by non-dominated rank, the splitting
 /// front by decreasing crowding distance; then infeasible points by increasing CV.
 pub(crate) fn rank_and_crowding(
-    pop: Vec<Individual>,
+    pop: &[Individual],
     n_survive: usize,
     rng: &mut ChaCha8Rng,
-) -> Survivors {
-    let (feas, infeas) = split_by_feasibility(&pop);
+) -> Selection {
+    let (feas, infeas) = split_by_feasibility(pop);
     let f: Vec<&[f64]> = feas.iter().map(|&i| pop[i].f.as_slice()).collect();
     let mut chosen = Vec::with_capacity(n_survive);
     for (k, front) in non_dominated_sort(&f).into_iter().enumerate() {
@@ -76,7 +83,7 @@ pub(crate) fn rank_and_crowding(
     }
     let room = n_survive.saturating_sub(chosen.len());
     chosen.extend(infeas.into_iter().take(room).map(|i| (i, usize::MAX, 0.0)));
-    assemble(pop, chosen)
+    Selection::from_chosen(chosen)
 }
 
 /// The hyperplane normalization of NSGA-III, kept across generations (pymoo's
@@ -242,13 +249,13 @@ fn perpendicular_distance(p: &[f64], w: &[f64]) -> f64 {
 /// NSGA-III survival (Deb and Jain 2014, Algorithms 1-4, as pymoo 0.6): fronts up to the
 /// splitting one, normalization, association to the closest reference line, and niching.
 pub(crate) fn reference_directions(
-    pop: Vec<Individual>,
+    pop: &[Individual],
     n_survive: usize,
     ref_dirs: &[Vec<f64>],
     norm: &mut Normalization,
     rng: &mut ChaCha8Rng,
-) -> Survivors {
-    let (feas, infeas) = split_by_feasibility(&pop);
+) -> Selection {
+    let (feas, infeas) = split_by_feasibility(pop);
     let mut chosen: Vec<(usize, usize, f64)> = Vec::with_capacity(n_survive);
     if !feas.is_empty() {
         let n_feas_survive = n_survive.min(feas.len());
@@ -315,7 +322,7 @@ pub(crate) fn reference_directions(
     }
     let room = n_survive.saturating_sub(chosen.len());
     chosen.extend(infeas.into_iter().take(room).map(|i| (i, usize::MAX, 0.0)));
-    assemble(pop, chosen)
+    Selection::from_chosen(chosen)
 }
 
 /// Niche-preservation operation (Deb and Jain 2014, Algorithm 4): returns positions in

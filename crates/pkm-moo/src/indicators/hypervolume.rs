@@ -89,20 +89,23 @@ fn wfg(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     vol
 }
 
-fn hv2(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
-    pts.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+fn hv2(pts: Vec<&[f64]>, r: &[f64]) -> f64 {
+    // the points in lexicographic order, as sortable keys (equal keys are equal points)
+    let mut keys: Vec<u128> = pts.iter().map(|p| pair_key(p[0], p[1])).collect();
+    keys.sort_unstable();
     let mut y = r[1];
     let mut area = 0.0;
-    for p in pts {
-        if p[1] < y {
-            area += (r[0] - p[0]) * (y - p[1]);
-            y = p[1];
+    for k in keys {
+        let (px, py) = (from_total_key((k >> 64) as u64), from_total_key(k as u64));
+        if py < y {
+            area += (r[0] - px) * (y - py);
+            y = py;
         }
     }
     area
 }
 
-use crate::sorting::ordered_key as key;
+use crate::sorting::{from_total_key, ordered_key as key, pair_key};
 
 /// A 2-D staircase of mutually non-dominated points (x ascending, y descending) with the
 /// area it dominates inside the box `[.., rx] x [.., ry]`.
