@@ -17,8 +17,10 @@
 //!   composition into the Orthoglide 5-axis, and the test trajectories. The 3-PRR hot path
 //!   (IK, normalized Jacobian, 1/kappa) meets its target (< 0.5 us per pose).
 //! * [`stiffness`]: **mature.** VJM and MSA agree to round-off on the same beam model; the
-//!   3-PRR stiffness meets its target (< 2 us per pose; 0.47 us measured). The thesis prints no stiffness value,
-//!   so there is no table to compare with; which reading of the g6 threshold (erratum 11) the
+//!   3-PRR stiffness meets its target (< 2 us per pose; 0.47 us measured). The Orthoglide
+//!   3-axis model (closed-form VJM, 0.7-0.9 us per pose, equal to an MSA of the whole
+//!   machine) has ASSUMED sections and actuator stiffness. The thesis prints no stiffness
+//!   value, so there is no table to compare with; which reading of the g6 threshold (erratum 11) the
 //!   Table 2.4 designs satisfy is open.
 //! * [`dynamics`]: **mature.** Virtual work = Lagrangian, power balance to 1e-9, wrist
 //!   Newton-Euler = virtual work to 1e-8, the 3-PRR masses of Table 2.4 within the rounding of
@@ -32,8 +34,8 @@
 //! * [`moo`]: **mature in quality** (ZDT1 and DTLZ2 at pymoo's budgets meet the HV and IGD
 //!   bounds; runs are deterministic for a seed on any number of threads; checkpoints resume
 //!   exactly); exact hypervolume in any dimension (4-D sweep, WFG beyond) and fast
-//!   non-dominated sorting meet their time targets. **Open:** the one-core ZDT1 time (target
-//!   45 ms, 69 ms measured idle, 12.5 times faster than pymoo's figure in the issue).
+//!   non-dominated sorting meet their time targets; ZDT1 NSGA-II on one core takes 21 ms,
+//!   38.6 times less than pymoo 0.6.2 on the same machine (target 45 ms, 20x).
 //! * [`design`]: **mature.** The 3-PRR study of problem (2.55) runs at the thesis' budget in
 //!   25 s on 2 cores; its front dominates the Table 2.4 designs under our model (hypervolume
 //!   3315 against 2094 kg m), and every Pareto design stays feasible on a grid twice as fine;
@@ -44,8 +46,11 @@
 //!   and meet their search, 4-objective and map time targets; the shaking-force cells of Table
 //!   4.6 are reproduced to 0.4 %. The motors' electric constants are not in the thesis
 //!   (assumed), so energies compare with Tables 4.4 and 4.6 by ranking and ratio only.
-//!   **Open:** one evaluation takes 0.31 ms (target 0.3 ms); stiffness along the path and the
-//!   5-axis placement (`docs/performance/pathplace.md`, `docs/validation/pathplace.md`).
+//!   One evaluation takes 1.5 times the bare inverse dynamics (0.13 ms on the session-3
+//!   machine, target 0.3 ms). Beyond the thesis: manipulability and stiffness along the
+//!   path as objectives (the Orthoglide stiffness model of [`stiffness`] has ASSUMED
+//!   sections), and 5-axis placement on the Orthoglide 5-axis with its wrist
+//!   (`FiveAxisProblem`, assumed motor constants; `docs/validation/pathplace.md`).
 //! * [`report`], [`thesis`] and the `pkm` command (crate `pkm-cli`): new; they assemble the
 //!   crates above into the reports of `pkm reproduce`.
 //!
