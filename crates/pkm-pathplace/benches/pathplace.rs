@@ -76,7 +76,7 @@ fn five_axis(c: &mut Criterion) {
 }
 
 /// The searches of the targets: a mono-objective multi-start (4 starts x 300
-/// evaluations), a 41 x 41 map (one (x, y) slice of the 41 x 41 x 19 map) and the
+/// evaluations), the 41 x 41 x 19 map of the cube (x, y, z; 31 939 placements) and the
 /// 4-objective run of 4000 evaluations.
 fn searches(c: &mut Criterion) {
     let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
@@ -89,24 +89,24 @@ fn searches(c: &mut Criterion) {
     group.bench_function("mono_energy_4x300", |b| {
         b.iter(|| place_mono(&problem, Objective::Energy, Sense::Minimize, 4, options, 1).unwrap())
     });
-    let slice = problem.clone().with_variables(
+    let free = Bound::Free {
+        lower: -0.127,
+        upper: 0.073,
+    };
+    let cube = problem.clone().with_variables(
         PlacementVariables::new([
-            Bound::Free {
-                lower: -0.127,
-                upper: 0.073,
-            },
-            Bound::Free {
-                lower: -0.127,
-                upper: 0.073,
-            },
-            Bound::Fixed(0.0),
+            free,
+            free,
+            free,
             Bound::Fixed(0.0),
             Bound::Fixed(0.0),
             Bound::Fixed(0.0),
         ])
         .unwrap(),
     );
-    group.bench_function("map_41x41", |b| b.iter(|| scan(&slice, &[41, 41]).unwrap()));
+    group.bench_function("map_41x41x19", |b| {
+        b.iter(|| scan(&cube, &[41, 41, 19]).unwrap())
+    });
     group.bench_function("nsga3_4000", |b| {
         b.iter(|| place_multi(&problem, 56, 4000, 7).unwrap())
     });

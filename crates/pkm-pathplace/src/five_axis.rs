@@ -118,8 +118,9 @@ impl ToolPath {
     /// of length `tool_length` (m).
     ///
     /// # Errors
-    /// As [`PathSamples::new`] (none for a valid tool path and a finite length).
+    /// [`PathPlaceError::InvalidParameter`] for a negative or non-finite tool length.
     pub fn centre_path(&self, tool_length: f64) -> Result<PathSamples> {
+        let tool_length = ensure_tool_length(tool_length)?;
         PathSamples::new(
             self.states
                 .iter()
@@ -131,6 +132,19 @@ impl ToolPath {
                 })
                 .collect(),
         )
+    }
+}
+
+/// `l` if it is a valid tool length (finite, >= 0, m).
+fn ensure_tool_length(l: f64) -> Result<f64> {
+    if l.is_finite() && l >= 0.0 {
+        Ok(l)
+    } else {
+        Err(PathPlaceError::InvalidParameter {
+            name: "tool length",
+            value: l,
+            reason: "must be finite and >= 0",
+        })
     }
 }
 
@@ -288,13 +302,6 @@ impl<D: PlacementDynamics, O: OrienterDynamics> FiveAxisProblem<D, O> {
         tool: ToolPath,
         tool_length: f64,
     ) -> Result<Self> {
-        if !(tool_length.is_finite() && tool_length >= 0.0) {
-            return Err(PathPlaceError::InvalidParameter {
-                name: "tool length",
-                value: tool_length,
-                reason: "must be finite and >= 0",
-            });
-        }
         let arm = arm.with_path(tool.centre_path(tool_length)?);
         Ok(Self {
             arm,

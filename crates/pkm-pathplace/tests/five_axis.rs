@@ -192,3 +192,53 @@ fn mono_objective_placement_runs_on_the_five_axis_problem() {
     let mode = five.regeneration();
     assert!(best.total_energy(mode) <= centre.total_energy(mode) * (1.0 + 1e-9));
 }
+
+#[test]
+fn bad_tool_paths_and_tool_lengths_are_typed_errors() {
+    use pkm_pathplace::PathPlaceError;
+    let good = traj_ii();
+    let mut states = good.states().to_vec();
+    states[5].direction *= 1.5;
+    assert!(matches!(
+        ToolPath::new(states),
+        Err(PathPlaceError::InvalidParameter { value, .. }) if value == 5.0
+    ));
+    let mut states = good.states().to_vec();
+    states[7].direction_rate.x = f64::NAN;
+    assert!(ToolPath::new(states).is_err());
+    let mut states = good.states().to_vec();
+    states[3].tip.time = states[2].tip.time;
+    assert!(ToolPath::new(states).is_err());
+    assert!(ToolPath::new(good.states()[..1].to_vec()).is_err());
+    assert!(ToolPath::with_direction(&rectangle(), Vector3::zeros()).is_err());
+    for l in [-0.01, f64::NAN] {
+        assert!(matches!(
+            orthoglide_5axis_problem(good.clone(), l),
+            Err(PathPlaceError::InvalidParameter {
+                name: "tool length",
+                ..
+            })
+        ));
+    }
+    // a horizontal tool along -Y_b: the cutting forces have no feed direction on the sides
+    // along Y_p, and without them the wrist meets its pole (v = +Z_1, where pan is
+    // undefined) at the first sample; both errors name the sample
+    let sideways = ToolPath::with_direction(&rectangle(), Vector3::new(0.0, -1.0, 0.0)).unwrap();
+    let preset = orthoglide_5axis_problem(sideways.clone(), 0.0).unwrap();
+    let at = [0.0, 0.0, -0.05, 0.0, 0.0, 0.0];
+    assert!(matches!(
+        Placement::evaluate(&preset, &at),
+        Err(PathPlaceError::NoFeedDirection { sample: 91, .. })
+    ));
+    let uncut = pkm_pathplace::FiveAxisProblem::new(
+        preset.arm().clone(),
+        preset.orienter().clone(),
+        sideways,
+        0.0,
+    )
+    .unwrap();
+    assert!(matches!(
+        Placement::evaluate(&uncut, &at),
+        Err(PathPlaceError::Orienter { sample: 0, .. })
+    ));
+}

@@ -249,15 +249,21 @@ fn stiffness_drops_towards_q_minus_and_the_singularity() {
     ));
 }
 
-/// The trait object agrees with the inherent method.
-#[test]
-fn stiffness_model_trait_is_the_fast_path() {
+/// The assumed model at an interior point of the cube, with its joints.
+fn assumed_at_interior_point() -> (OrthoglideStiffness, Vector3<f64>, Vector3<f64>) {
     let model = OrthoglideStiffness::assumed_3axis().unwrap();
     let p = Vector3::new(0.01, 0.02, -0.03);
     let rho = model
         .robot()
         .inverse_kinematics(&p, WorkingMode(0))
         .unwrap();
+    (model, p, rho)
+}
+
+/// The trait object agrees with the inherent method.
+#[test]
+fn stiffness_model_trait_is_the_fast_path() {
+    let (model, p, rho) = assumed_at_interior_point();
     let via_trait: &dyn StiffnessModel<3> = &model;
     assert_eq!(
         via_trait.cartesian_stiffness(&p, &rho).unwrap(),
@@ -291,12 +297,7 @@ fn invalid_parameters_and_configurations_are_rejected() {
             Err(StiffnessError::InvalidParameter { name: "k_act", .. })
         ));
     }
-    let model = OrthoglideStiffness::assumed_3axis().unwrap();
-    let p = Vector3::new(0.01, 0.02, -0.03);
-    let rho = model
-        .robot()
-        .inverse_kinematics(&p, WorkingMode(0))
-        .unwrap();
+    let (model, p, rho) = assumed_at_interior_point();
     let shifted = rho + Vector3::new(0.0, 1e-3, 0.0);
     assert!(matches!(
         model.stiffness(&p, &shifted),
