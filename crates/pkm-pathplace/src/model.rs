@@ -8,7 +8,7 @@ use pkm_dynamics::{
     OrthoglideDynamics,
 };
 use pkm_kinematics::Vector;
-use pkm_stiffness::{OrthoglideStiffness, StiffnessError, TranslationalStiffness};
+use pkm_stiffness::{StiffnessError, StiffnessModel, TranslationalStiffness};
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
 
@@ -68,14 +68,16 @@ pub trait PlacementStiffness: Send + Sync + std::fmt::Debug {
     ) -> std::result::Result<TranslationalStiffness, StiffnessError>;
 }
 
-/// [`OrthoglideStiffness::translational`]: the closed-form VJM of `pkm-stiffness`.
-impl PlacementStiffness for OrthoglideStiffness {
+/// Every Cartesian stiffness model of `pkm-stiffness` for a translational machine (operational
+/// coordinates = the tool point's position), e.g. `OrthoglideStiffness` (the closed-form VJM):
+/// the translational stiffness of its 6x6 `K` ([`TranslationalStiffness::from_cartesian`]).
+impl<T: StiffnessModel<3> + Send + Sync + std::fmt::Debug> PlacementStiffness for T {
     fn translational_stiffness(
         &self,
         x: &Vector3<f64>,
         q: &Vector<3>,
     ) -> std::result::Result<TranslationalStiffness, StiffnessError> {
-        self.translational(x, q)
+        TranslationalStiffness::from_cartesian(&self.cartesian_stiffness(x, q)?)
     }
 }
 
