@@ -396,3 +396,38 @@ fn pan_tilt_motion_round_trips_the_direction_motion() {
     };
     assert!(pan_tilt_motion(&pole).is_err());
 }
+
+/// The fused evaluation (joint motion solved once) is `state` followed by `evaluate`, to
+/// round-off, along Traj-II with a machining force at the tool tip.
+#[test]
+fn evaluate_direction_equals_state_then_evaluate() {
+    let m = model();
+    for s in traj_ii(0.1, 30.0).sample_tool(37).unwrap() {
+        let d = direction_in_r1(&s);
+        let reference_state = m.state(&d, WorkingMode(0)).unwrap();
+        let wrench = ExternalWrench::force_at(
+            wrist_body::TERMINAL,
+            Vector3::new(0.0, 0.08, 0.0),
+            Vector3::new(120.0, -40.0, 215.0),
+        )
+        .unwrap();
+        let reference = m.evaluate(&reference_state, &[wrench]).unwrap();
+        let (state, sample) = m.evaluate_direction(&d, WorkingMode(0), &[wrench]).unwrap();
+        assert_eq!(state, reference_state);
+        assert!(
+            (sample.actuator_forces - reference.actuator_forces).norm()
+                <= 1e-12 * reference.actuator_forces.norm()
+        );
+        for (a, b) in [
+            (sample.kinetic_energy, reference.kinetic_energy),
+            (sample.potential_energy, reference.potential_energy),
+            (sample.energy_rate, reference.energy_rate),
+        ] {
+            assert!((a - b).abs() <= 1e-12 * (a.abs() + b.abs() + 1e-12));
+        }
+        assert!(
+            (sample.shaking_force - reference.shaking_force).norm()
+                <= 1e-12 * (1.0 + reference.shaking_force.norm())
+        );
+    }
+}

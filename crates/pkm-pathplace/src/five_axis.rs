@@ -148,60 +148,43 @@ fn ensure_tool_length(l: f64) -> Result<f64> {
     }
 }
 
-/// A 2-dof orienter with inverse dynamics, as 5-axis placement needs it: the actuated joint
-/// motion for a tool-direction motion, the actuator torques under a force at the tool tip,
-/// and the joint bounds. Implemented by [`WristDynamics`]; a researcher's own wrist
-/// implements these three methods.
+/// A 2-dof orienter with inverse dynamics, as 5-axis placement needs it: for a
+/// tool-direction motion, the actuated joint motion and the actuator torques under a force at
+/// the tool tip; and the joint bounds. Implemented by [`WristDynamics`]; a researcher's own
+/// wrist implements these two methods.
 pub trait OrienterDynamics: Send + Sync {
     /// The motion state (operational coordinates of the orienter's model, joint positions,
     /// rates and accelerations) for the direction motion `d` in the orienter's frame, in
-    /// working mode `mode`.
+    /// working mode `mode`, and the actuator torques (N m, at the joints) there with the force
+    /// `tip_force` (N, in the orienter's frame; `None` for none) applied at the tool tip,
+    /// `tool_length` (m) from the orienter's centre along the tool direction.
     ///
     /// # Errors
-    /// Those of the orienter's kinematics (e.g. a direction out of reach or singular).
-    fn direction_state(
+    /// Those of the orienter's models (e.g. a direction out of reach or singular).
+    fn direction_dynamics(
         &self,
         d: &DirectionMotion,
         mode: WorkingMode,
-    ) -> std::result::Result<MotionState<2>, pkm_dynamics::DynamicsError>;
-
-    /// Actuator torques (N m, at the joints) at `state` with the force `tip_force` (N, in the
-    /// orienter's frame; `None` for none) applied at the tool tip, `tool_length` (m) from the
-    /// orienter's centre along the tool direction.
-    ///
-    /// # Errors
-    /// Those of the dynamic model.
-    fn torques(
-        &self,
-        state: &MotionState<2>,
         tip_force: Option<Vector3<f64>>,
         tool_length: f64,
-    ) -> std::result::Result<Vector<2>, pkm_dynamics::DynamicsError>;
+    ) -> std::result::Result<(MotionState<2>, Vector<2>), pkm_dynamics::DynamicsError>;
 
     /// Bounds of the actuated joints (rad).
     fn orienter_joint_limits(&self) -> JointLimits<2>;
 }
 
-/// The wrist of the Orthoglide 5-axis: [`WristDynamics::state`] for the joint motion, the
-/// virtual-work torques (rotors included) with the tip force applied to the terminal body at
-/// `(0, l, 0)` of its frame (`e_5`, the tool direction, is its `y` axis), no joint bounds
-/// (the thesis gives none).
+/// The wrist of the Orthoglide 5-axis: [`WristDynamics::evaluate_direction`] (the joint
+/// motion solved once, the virtual-work torques with the rotors) with the tip force applied
+/// to the terminal body at `(0, l, 0)` of its frame (`e_5`, the tool direction, is its `y`
+/// axis); no joint bounds (the thesis gives none).
 impl OrienterDynamics for WristDynamics {
-    fn direction_state(
+    fn direction_dynamics(
         &self,
         d: &DirectionMotion,
         mode: WorkingMode,
-    ) -> std::result::Result<MotionState<2>, pkm_dynamics::DynamicsError> {
-        self.state(d, mode)
-    }
-
-    fn torques(
-        &self,
-        state: &MotionState<2>,
         tip_force: Option<Vector3<f64>>,
         tool_length: f64,
-    ) -> std::result::Result<Vector<2>, pkm_dynamics::DynamicsError> {
-        use pkm_dynamics::InverseDynamics;
+    ) -> std::result::Result<(MotionState<2>, Vector<2>), pkm_dynamics::DynamicsError> {
         let wrench = tip_force
             .map(|f| {
                 ExternalWrench::force_at(
@@ -211,7 +194,8 @@ impl OrienterDynamics for WristDynamics {
                 )
             })
             .transpose()?;
-        self.actuator_forces(state, wrench.as_slice())
+        let (state, sample) = self.evaluate_direction(d, mode, wrench.as_slice())?;
+        Ok((state, sample.actuator_forces))
     }
 
     fn orienter_joint_limits(&self) -> JointLimits<2> {
@@ -411,10 +395,9 @@ impl<D: PlacementDynamics, O: OrienterDynamics> Placement for FiveAxisProblem<D,
                 v_dot: o.mounting * t.direction_rate,
                 v_ddot: o.mounting * t.direction_acceleration,
             };
-            let state = o.dynamics.direction_state(&d, o.mode).map_err(at)?;
-            let tau = o
+            let (state, tau) = o
                 .dynamics
-                .torques(&state, f.map(|f| o.mounting * f), self.tool_length)
+                .direction_dynamics(&d, o.mode, f.map(|f| o.mounting * f), self.tool_length)
                 .map_err(at)?;
             log.push(
                 t.tip.time,

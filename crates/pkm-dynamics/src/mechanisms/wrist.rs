@@ -9,7 +9,7 @@ use pkm_kinematics::{Mechanism, SphericalWrist, Vector, WorkingMode};
 
 use crate::body::RigidBody;
 use crate::error::{DynamicsError, Result, ensure_finite, ensure_non_negative, ensure_positive};
-use crate::inverse::InverseDynamics;
+use crate::inverse::{DynamicsSample, InverseDynamics, virtual_work};
 use crate::kinematics::{BodyKinematics, BodyMotion};
 use crate::load::{ExternalWrench, Gravity, THESIS_GRAVITY};
 use crate::state::MotionState;
@@ -228,16 +228,83 @@ impl WristDynamics {
     /// Those of [`SphericalWrist::motion_of_direction`]; a singular pan/tilt parameterization
     /// (`v = +-e_1`) gives [`DynamicsError::InvalidParameter`].
     pub fn state(&self, d: &DirectionMotion, mode: WorkingMode) -> Result<MotionState<2>> {
+        state_of(d, &self.wrist.motion_of_direction(d, mode)?)
+    }
+
+    /// [`state`](Self::state) and [`InverseDynamics::evaluate`] at it under `wrenches`, with
+    /// the wrist's joint motion (Annex A) solved once instead of twice: what a loop over the
+    /// samples of a tool trajectory needs (5-axis path placement).
+    ///
+    /// # Errors
+    /// Those of [`state`](Self::state) and of [`InverseDynamics::evaluate`].
+    pub fn evaluate_direction(
+        &self,
+        d: &DirectionMotion,
+        mode: WorkingMode,
+        wrenches: &[ExternalWrench],
+    ) -> Result<(MotionState<2>, DynamicsSample<2>)> {
         let motion = self.wrist.motion_of_direction(d, mode)?;
-        let (x, xdot, xddot) = pan_tilt_motion(d)?;
-        MotionState::new(
-            x,
-            xdot,
-            xddot,
-            motion.theta.fixed_rows::<2>(0).into_owned(),
-            motion.theta_dot.fixed_rows::<2>(0).into_owned(),
-            motion.theta_ddot.fixed_rows::<2>(0).into_owned(),
-        )
+        let state = state_of(d, &motion)?;
+        let at = AtMotion {
+            model: self,
+            motion: &motion,
+        };
+        let sample = virtual_work(&at, &state, wrenches)?;
+        Ok((state, sample))
+    }
+
+    /// The body motions of [`BodyKinematics::for_each_body_motion`] for the wrist kinematics
+    /// `motion` at `state`.
+    fn visit_bodies(
+        &self,
+        state: &MotionState<2>,
+        motion: &WristMotion,
+        visit: &mut dyn FnMut(usize, &BodyMotion<2>),
+    ) -> Result<()> {
+        let forward = self
+            .wrist
+            .jacobians(state.x(), state.q())?
+            .forward_kinematic()?;
+        let unit = |k: usize| -> Result<WristMotion> {
+            let xdot = forward.column(k).into_owned();
+            let d = direction_motion(state.x(), &xdot, &Vector::<2>::zeros())?;
+            Ok(self.wrist.motion_at_joints(&d, state.q())?)
+        };
+        let unit_motions = [unit(0)?, unit(1)?];
+        for (index, body) in LINKS.iter().enumerate() {
+            let rates = motion.body(*body);
+            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
+            for (k, unit) in unit_motions.iter().enumerate() {
+                jacobian.set_column(k, &unit.body(*body).omega);
+            }
+            visit(
+                index,
+                &BodyMotion::rotating(
+                    motion.body_frame(*body),
+                    rates.omega,
+                    rates.omega_dot,
+                    jacobian,
+                ),
+            );
+        }
+        for k in 0..2 {
+            let axis = motion.e[k];
+            let eta = self.params.reduction[k];
+            let spin =
+                Rotation3::from_axis_angle(&Unit::new_unchecked(axis), eta * motion.theta[k]);
+            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
+            jacobian.set_column(k, &(axis * eta));
+            visit(
+                4 + k,
+                &BodyMotion::rotating(
+                    spin * frame_about(&axis),
+                    axis * (eta * motion.theta_dot[k]),
+                    axis * (eta * motion.theta_ddot[k]),
+                    jacobian,
+                ),
+            );
+        }
+        Ok(())
     }
 
     /// The complete wrist kinematics (Annex A) at `state`.
@@ -331,57 +398,59 @@ impl BodyKinematics<2> for WristDynamics {
         state: &MotionState<2>,
         visit: &mut dyn FnMut(usize, &BodyMotion<2>),
     ) -> Result<()> {
-        let motion = self.motion(state)?;
-        let forward = self
-            .wrist
-            .jacobians(state.x(), state.q())?
-            .forward_kinematic()?;
-        let unit = |k: usize| -> Result<WristMotion> {
-            let xdot = forward.column(k).into_owned();
-            let d = direction_motion(state.x(), &xdot, &Vector::<2>::zeros())?;
-            Ok(self.wrist.motion_at_joints(&d, state.q())?)
-        };
-        let unit_motions = [unit(0)?, unit(1)?];
-        for (index, body) in LINKS.iter().enumerate() {
-            let rates = motion.body(*body);
-            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
-            for (k, unit) in unit_motions.iter().enumerate() {
-                jacobian.set_column(k, &unit.body(*body).omega);
-            }
-            visit(
-                index,
-                &BodyMotion::rotating(
-                    motion.body_frame(*body),
-                    rates.omega,
-                    rates.omega_dot,
-                    jacobian,
-                ),
-            );
-        }
-        for k in 0..2 {
-            let axis = motion.e[k];
-            let eta = self.params.reduction[k];
-            let spin =
-                Rotation3::from_axis_angle(&Unit::new_unchecked(axis), eta * motion.theta[k]);
-            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
-            jacobian.set_column(k, &(axis * eta));
-            visit(
-                4 + k,
-                &BodyMotion::rotating(
-                    spin * frame_about(&axis),
-                    axis * (eta * motion.theta_dot[k]),
-                    axis * (eta * motion.theta_ddot[k]),
-                    jacobian,
-                ),
-            );
-        }
-        Ok(())
+        self.visit_bodies(state, &self.motion(state)?, visit)
     }
 }
 
 impl InverseDynamics<2> for WristDynamics {
     fn gravity(&self) -> Gravity {
         self.gravity
+    }
+}
+
+/// The motion state of a direction motion `d` whose wrist kinematics is `motion`.
+fn state_of(d: &DirectionMotion, motion: &WristMotion) -> Result<MotionState<2>> {
+    let (x, xdot, xddot) = pan_tilt_motion(d)?;
+    MotionState::new(
+        x,
+        xdot,
+        xddot,
+        motion.theta.fixed_rows::<2>(0).into_owned(),
+        motion.theta_dot.fixed_rows::<2>(0).into_owned(),
+        motion.theta_ddot.fixed_rows::<2>(0).into_owned(),
+    )
+}
+
+/// The wrist with its kinematics already solved for one state, so that the generic virtual
+/// work ([`virtual_work`]) reuses it ([`WristDynamics::evaluate_direction`]).
+struct AtMotion<'a> {
+    model: &'a WristDynamics,
+    motion: &'a WristMotion,
+}
+
+impl BodyKinematics<2> for AtMotion<'_> {
+    type Mechanism = SphericalWrist;
+
+    fn mechanism(&self) -> &SphericalWrist {
+        &self.model.wrist
+    }
+
+    fn bodies(&self) -> &[RigidBody] {
+        &self.model.bodies
+    }
+
+    fn for_each_body_motion(
+        &self,
+        state: &MotionState<2>,
+        visit: &mut dyn FnMut(usize, &BodyMotion<2>),
+    ) -> Result<()> {
+        self.model.visit_bodies(state, self.motion, visit)
+    }
+}
+
+impl InverseDynamics<2> for AtMotion<'_> {
+    fn gravity(&self) -> Gravity {
+        self.model.gravity
     }
 }
 
