@@ -89,6 +89,10 @@ fn wrist(c: &mut Criterion) {
     group.bench_function("evaluate (virtual work)", |b| {
         b.iter(|| model.evaluate(black_box(&state), &[]))
     });
+    group.bench_function(
+        "evaluate_direction (inverse kinematics + virtual work)",
+        |b| b.iter(|| model.evaluate_direction(black_box(&d), WorkingMode(0), &[])),
+    );
     group.finish();
 }
 

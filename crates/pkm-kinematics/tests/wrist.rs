@@ -552,3 +552,37 @@ fn public_types_are_send_and_sync() {
     check::<WristMotion>();
     check::<DirectionMotion>();
 }
+
+/// `WristMotion::angular_jacobian` maps the actuated rates onto each body's angular velocity
+/// of `motion_at_joints`, along Traj-II (whose rates turn through every direction of the
+/// plane of the two actuated rates) in both working modes of each actuator.
+#[test]
+fn angular_jacobians_give_the_body_rates() {
+    let wrist = SphericalWrist::orthoglide();
+    let m = SphericalWrist::orthoglide_mounting();
+    let traj = TrajectoryII::new(Vector3::zeros(), 0.1, 35f64.to_radians(), 0.7).unwrap();
+    let mut checked = 0;
+    for s in traj.sample_tool(50).unwrap() {
+        let d = DirectionMotion {
+            v: m * s.direction,
+            v_dot: m * s.direction_rate,
+            v_ddot: m * s.direction_acceleration,
+        };
+        for mode in modes() {
+            let Ok(motion) = wrist.motion_of_direction(&d, mode) else {
+                continue;
+            };
+            let rates = Vector2::new(motion.theta_dot[0], motion.theta_dot[1]);
+            for body in WristBody::ALL {
+                let omega = motion.angular_jacobian(body).unwrap() * rates;
+                let expected = motion.body(body).omega;
+                assert!(
+                    (omega - expected).norm() <= 1e-12 * (1.0 + expected.norm()),
+                    "{body:?}: {omega} vs {expected}"
+                );
+            }
+            checked += 1;
+        }
+    }
+    assert!(checked >= 100, "{checked}");
+}

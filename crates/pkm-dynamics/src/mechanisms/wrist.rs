@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Rotation3, SMatrix, Unit, Vector2, Vector3};
 use pkm_kinematics::mechanisms::wrist::{
     DirectionMotion, WristBody, WristMotion, direction_motion, pan_tilt,
 };
-use pkm_kinematics::{Mechanism, SphericalWrist, Vector, WorkingMode};
+use pkm_kinematics::{SphericalWrist, Vector, WorkingMode};
 
 use crate::body::RigidBody;
 use crate::error::{DynamicsError, Result, ensure_finite, ensure_non_negative, ensure_positive};
@@ -254,29 +254,16 @@ impl WristDynamics {
     }
 
     /// The body motions of [`BodyKinematics::for_each_body_motion`] for the wrist kinematics
-    /// `motion` at `state`.
+    /// `motion`: the links' angular velocity Jacobians are
+    /// [`WristMotion::angular_jacobian`], the rotors' `eta_k e_k` on their own actuator.
     fn visit_bodies(
         &self,
-        state: &MotionState<2>,
         motion: &WristMotion,
         visit: &mut dyn FnMut(usize, &BodyMotion<2>),
     ) -> Result<()> {
-        let forward = self
-            .wrist
-            .jacobians(state.x(), state.q())?
-            .forward_kinematic()?;
-        let unit = |k: usize| -> Result<WristMotion> {
-            let xdot = forward.column(k).into_owned();
-            let d = direction_motion(state.x(), &xdot, &Vector::<2>::zeros())?;
-            Ok(self.wrist.motion_at_joints(&d, state.q())?)
-        };
-        let unit_motions = [unit(0)?, unit(1)?];
         for (index, body) in LINKS.iter().enumerate() {
             let rates = motion.body(*body);
-            let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
-            for (k, unit) in unit_motions.iter().enumerate() {
-                jacobian.set_column(k, &unit.body(*body).omega);
-            }
+            let jacobian = motion.angular_jacobian(*body)?;
             visit(
                 index,
                 &BodyMotion::rotating(
@@ -398,7 +385,7 @@ impl BodyKinematics<2> for WristDynamics {
         state: &MotionState<2>,
         visit: &mut dyn FnMut(usize, &BodyMotion<2>),
     ) -> Result<()> {
-        self.visit_bodies(state, &self.motion(state)?, visit)
+        self.visit_bodies(&self.motion(state)?, visit)
     }
 }
 
@@ -439,12 +426,14 @@ impl BodyKinematics<2> for AtMotion<'_> {
         &self.model.bodies
     }
 
+    /// The stored kinematics: `state` must be the one they were solved for (as in
+    /// [`WristDynamics::evaluate_direction`], the only user).
     fn for_each_body_motion(
         &self,
-        state: &MotionState<2>,
+        _state: &MotionState<2>,
         visit: &mut dyn FnMut(usize, &BodyMotion<2>),
     ) -> Result<()> {
-        self.model.visit_bodies(state, self.motion, visit)
+        self.model.visit_bodies(self.motion, visit)
     }
 }
 

@@ -1,11 +1,11 @@
 //! Joint angles, joint axes and body rates of the spherical wrist for a motion of the tool
 //! direction (thesis Annex A, eqs. A.7-A.22).
 
-use nalgebra::{Rotation3, Vector3, Vector4};
+use nalgebra::{Rotation3, SMatrix, Vector3, Vector4};
 
 use super::SphericalWrist;
 use super::pan_tilt::{DirectionMotion, direction_motion};
-use crate::error::{KinematicsError, Result, ensure_finite};
+use crate::error::{KinematicsError, Result, Singularity, ensure_finite};
 use crate::linalg::Vector;
 use crate::mechanism::WorkingMode;
 
@@ -94,6 +94,53 @@ pub struct WristMotion {
 }
 
 impl WristMotion {
+    /// The angular velocity Jacobian of `body`: column `k` is its angular velocity (rad/s,
+    /// `R_1`) for a unit rate of actuator `k` and none of the other, so that `omega =
+    /// J (theta_1_dot, theta_2_dot)`. It depends on the posture only (the velocity model of
+    /// [`SphericalWrist::motion_at_joints`] is linear in the rates): for a unit rate of
+    /// actuator `j` the tool direction moves at the `v_dot` with `e_3 . v_dot = -g_1
+    /// delta_1j`, `e_4 . v_dot = -g_2 delta_2j` and `v . v_dot = 0` (`g_k = (e_k x
+    /// e_{k+2}) . v`), and each passive rate is the component of `v_dot - (e_k x v)
+    /// delta_kj` along `e_{k+2} x v` over its squared length, as in `motion_at_joints`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`] (parallel) where `e_3`, `e_4` and `v` are coplanar: the
+    /// direction's rate is then not determined by the actuated rates.
+    pub fn angular_jacobian(&self, body: WristBody) -> Result<SMatrix<f64, 3, 2>> {
+        let v = self.e[4];
+        let mid = [self.e[2], self.e[3]];
+        // the rows of the system are mid[0], mid[1], v: its inverse's columns are cross
+        // products over the determinant
+        let det = mid[0].dot(&mid[1].cross(&v));
+        if det.abs() <= 1e-12 {
+            return Err(KinematicsError::Singular {
+                kind: Singularity::Parallel,
+                inverse_condition: det.abs(),
+            });
+        }
+        let columns = [mid[1].cross(&v) / det, v.cross(&mid[0]) / det];
+        let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
+        for (j, column) in columns.iter().enumerate() {
+            // the rate of actuator k in this column
+            let rate = |k: usize| if k == j { 1.0 } else { 0.0 };
+            let v_dot = -column * self.e[j].cross(&mid[j]).dot(&v);
+            let omega = match body {
+                WristBody::ProximalI => self.e[0] * rate(0),
+                WristBody::ProximalII => self.e[1] * rate(1),
+                WristBody::Terminal | WristBody::Distal => {
+                    let k = usize::from(body == WristBody::Distal);
+                    let rate = rate(k);
+                    let lever = mid[k].cross(&v);
+                    let passive =
+                        (v_dot - self.e[k].cross(&v) * rate).dot(&lever) / lever.norm_squared();
+                    self.e[k] * rate + mid[k] * passive
+                }
+            };
+            jacobian.set_column(j, &omega);
+        }
+        Ok(jacobian)
+    }
+
     /// The rates of `body`.
     #[must_use]
     pub fn body(&self, body: WristBody) -> BodyRates {
