@@ -1,7 +1,7 @@
 //! 5-axis path placement on the Orthoglide 5-axis (beyond the thesis, issue 9 item 6): Traj-II
 //! of sec. 3.2.2 (a 0.05 m circle with the tool 30 deg from the vertical, 0.3 m/s) cut with
-//! the forces of sec. 4.3.2 by a 0.08 m tool, placed by the mono-objective search (energy)
-//! and by the 4-objective NSGA-III run. Prints the energy of each of the five motors at the
+//! the forces of sec. 4.3.2 by a 0.08 m tool (`pkm::pathplace::beyond::five_axis_problem`),
+//! placed by the mono-objective search (energy) and by the 4-objective NSGA-III run. Prints the energy of each of the five motors at the
 //! workspace centre and at the optimum, and the min/max table of the Pareto set.
 //!
 //! Run with `cargo run --release --example five_axis_placement [-- --quick]`. The motors'
@@ -10,12 +10,10 @@
 
 use std::time::Instant;
 
-use pkm::kinematics::na::Vector3;
-use pkm::kinematics::trajectory::TrajectoryII;
 use pkm::moo::LocalOptions;
-use pkm::pathplace::orthoglide::{SAMPLING_STEP, orthoglide_5axis_problem};
+use pkm::pathplace::beyond::{FIVE_AXIS_REFERENCE, five_axis_problem};
 use pkm::pathplace::{
-    Objective, Placement, PlacementReport, Sense, ToolPath, VARIABLE_NAMES, place_mono, place_multi,
+    Objective, Placement, PlacementReport, Sense, VARIABLE_NAMES, place_mono, place_multi,
 };
 
 fn print_report(name: &str, r: &PlacementReport, problem: &impl Placement) {
@@ -44,9 +42,7 @@ fn print_report(name: &str, r: &PlacementReport, problem: &impl Placement) {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let quick = std::env::args().any(|a| a == "--quick");
-    let trajectory = TrajectoryII::new(Vector3::zeros(), 0.05, 30f64.to_radians(), 0.3)?;
-    let tool = ToolPath::from_trajectory(&trajectory, SAMPLING_STEP)?;
-    let problem = orthoglide_5axis_problem(tool, 0.08)?;
+    let problem = five_axis_problem()?;
     println!(
         "Traj-II, {} samples, free variables {:?}",
         problem.tool_path().states().len(),
@@ -58,7 +54,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .collect::<Vec<_>>()
     );
     let start = Instant::now();
-    let centre = problem.evaluate(&[0.0, 0.0, -0.05, 0.0, 0.0, 0.0])?;
+    let centre = problem.evaluate(&FIVE_AXIS_REFERENCE)?;
     println!(
         "one evaluation: {:.2} ms",
         start.elapsed().as_secs_f64() * 1e3

@@ -65,6 +65,9 @@ pub enum PathPlaceError {
         /// The stiffness model's error.
         source: pkm_stiffness::StiffnessError,
     },
+    /// A stiffness model could not be built (bad parameters).
+    #[error(transparent)]
+    StiffnessModel(#[from] pkm_stiffness::StiffnessError),
     /// A CSV file of path points could not be read.
     #[error("CSV path, record {record}: {reason}")]
     Csv {

@@ -26,7 +26,7 @@
 //!   [`Placement`], so they run on it unchanged;
 //! * [`orthoglide`]: the Orthoglide 3-axis problem of sec. 4.3 and the Orthoglide 5-axis
 //!   problem; [`study`]: the study of sec. 4.4 (Tables 4.4 and 4.6, figs. 4.13-4.22)
-//!   returning data and a report.
+//!   returning data and a report, with a part beyond the thesis ([`beyond`]).
 //!
 //! The motor's electric constants of the Orthoglide study are ASSUMED values (the thesis
 //! does not give them, see `pkm-motors`' catalogue): energies are illustrative, only their
@@ -56,6 +56,7 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod beyond;
 pub mod error;
 pub mod evaluate;
 pub mod five_axis;

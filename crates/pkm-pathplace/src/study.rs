@@ -1,7 +1,9 @@
 //! The Orthoglide 3-axis study of thesis sec. 4.4 as library code: Table 4.4 (best and worst
 //! placement energy of the rectangles `W x 2W`), Table 4.6 (the 4-objective run of (4.30) on
 //! the 0.03 m x 0.06 m rectangle at 0.66 m/s, with fig. 4.22's correlations), the energy maps
-//! of figs. 4.13-4.16, and a [`Report`] that sets our values beside the thesis' cell by cell.
+//! of figs. 4.13-4.16, and a [`Report`] that sets our values beside the thesis' cell by cell;
+//! then the part beyond the thesis ([`crate::beyond`]: stiffness along the path, a 5-axis
+//! placement).
 //!
 //! Budgets, seed and an optional progress observer are parameters; [`StudyBudget::QUICK`]
 //! runs in seconds, [`StudyBudget::THESIS`] uses the thesis' 4000 evaluations (Table 4.5).
@@ -22,6 +24,7 @@ use pkm_moo::LocalOptions;
 use pkm_report::svg::{HeatMap, Plot, Series, Style, scatter_matrix};
 use pkm_report::{Report, markdown_table, relative_difference};
 
+use crate::beyond::{self, BeyondResults};
 use crate::error::Result;
 use crate::evaluate::{PlacementProblem, PlacementReport};
 use crate::optimize::{MonoResult, MultiResult, Objective, Sense, place_mono, place_multi, scan};
@@ -149,6 +152,8 @@ pub enum Stage {
     Table46,
     /// The energy maps: one step per map.
     Maps,
+    /// Beyond the thesis ([`crate::beyond`]): one step.
+    Beyond,
 }
 
 /// A progress report: `done` of `total` steps of `stage` are finished.
@@ -221,6 +226,8 @@ pub struct StudyResults {
     pub at_thesis_placements: Vec<[PlacementReport; 2]>,
     /// The energy maps of figs. 4.13-4.16 (0.03 m x 0.06 m).
     pub maps: Vec<EnergyMap>,
+    /// Beyond the thesis: stiffness along the path and a 5-axis placement.
+    pub beyond: BeyondResults,
 }
 
 fn notify(observer: Observer<'_>, stage: Stage, done: usize, total: usize) {
@@ -397,32 +404,38 @@ fn energy_map(
     })
 }
 
-/// The whole study: Table 4.4, Table 4.6 and the maps.
+/// The whole study: Table 4.4, Table 4.6, the maps and the part beyond the thesis
+/// ([`crate::beyond::run`], with the local-search budget).
 ///
 /// # Errors
-/// Those of [`table_4_4`], [`table_4_6`] and [`energy_maps`].
+/// Those of [`table_4_4`], [`table_4_6`], [`energy_maps`] and [`crate::beyond::run`].
 pub fn run(params: &StudyParams, observer: Observer<'_>) -> Result<StudyResults> {
     let table_4_4 = table_4_4(&params.widths, &params.budget, params.seed, observer)?;
     notify(observer, Stage::Table46, 0, 1);
     let (table_4_6, at_thesis_placements) = table_4_6(&params.budget, params.seed)?;
     notify(observer, Stage::Table46, 1, 1);
     let maps = energy_maps(params.budget.map_resolution, observer)?;
+    notify(observer, Stage::Beyond, 0, 1);
+    let b = &params.budget;
+    let beyond = beyond::run(b.starts, b.evaluations_per_start, params.seed)?;
+    notify(observer, Stage::Beyond, 1, 1);
     Ok(StudyResults {
         params: params.clone(),
         table_4_4,
         table_4_6,
         at_thesis_placements,
         maps,
+        beyond,
     })
 }
 
 /// `v` with `digits` decimals, or `-`.
-fn cell(v: Option<f64>, digits: usize) -> String {
+pub(crate) fn cell(v: Option<f64>, digits: usize) -> String {
     v.map_or_else(|| "-".to_owned(), |v| format!("{v:.digits$}"))
 }
 
 /// `(x, y, z, phi)` (m, m, m, deg) of a placement.
-fn placement_text(p: &[f64; 6]) -> String {
+pub(crate) fn placement_text(p: &[f64; 6]) -> String {
     format!(
         "({:.4}, {:.4}, {:.4}, {:.1})",
         p[0],
@@ -589,6 +602,7 @@ pub fn report(results: &StudyResults) -> Result<Report> {
         multi.front.len()
     );
     figures(results, &mut r)?;
+    r.markdown.push_str(&beyond::markdown(&results.beyond));
     Ok(r)
 }
 
@@ -796,5 +810,25 @@ mod tests {
         let pareto = file("fig_4_19_E_t_I_df.svg");
         assert_eq!(pareto.matches("<circle").count(), front);
         assert!(md.contains("(fig_4_16.svg)"));
+        // beyond the thesis: both stiffness rows, the 5-axis rows with five motors, and the
+        // reference row's total equal to a direct evaluation
+        assert!(calls.contains(&Progress {
+            stage: Stage::Beyond,
+            done: 1,
+            total: 1
+        }));
+        let beyond = &results.beyond;
+        assert!(md.contains("| smallest energy | (") && md.contains("| smallest compliance | ("));
+        assert_eq!(beyond.five_axis_reference.energy.len(), 5);
+        let five = crate::beyond::five_axis_problem().unwrap();
+        let direct = crate::Placement::evaluate(&five, &crate::beyond::FIVE_AXIS_REFERENCE)
+            .unwrap()
+            .total_energy(STUDY_REGENERATION);
+        assert!(md.contains(&format!("| {direct:.2} | yes |")), "{md}");
+        for mono in [&beyond.energy_optimum, &beyond.stiffness_optimum] {
+            if let Some(best) = &mono.best {
+                assert!(best.stiffness.is_some() && best.is_feasible());
+            }
+        }
     }
 }
