@@ -85,9 +85,27 @@ pub fn summary(results: &StudyResults) -> serde_json::Value {
             })
         })
         .collect();
+    let mode = pkm::pathplace::orthoglide::STUDY_REGENERATION;
+    let best = |mono: &pkm::pathplace::MonoResult| {
+        mono.best.as_ref().map(|r| {
+            serde_json::json!({
+                "placement": r.placement,
+                "energy_j": r.total_energy(mode),
+                "min_stiffness_n_per_m": r.stiffness.map(|s| s.min_stiffness),
+                "max_deflection_m": r.stiffness.map(|s| s.max_deflection),
+            })
+        })
+    };
+    let beyond = &results.beyond;
     serde_json::json!({
         "table_4_4": rows,
         "pareto_placements": results.table_4_6.front.len(),
+        "beyond_the_thesis": {
+            "energy_optimum": best(&beyond.energy_optimum),
+            "stiffness_optimum": best(&beyond.stiffness_optimum),
+            "five_axis_optimum": best(&beyond.five_axis),
+            "five_axis_reference_energy_j": beyond.five_axis_reference.total_energy(mode),
+        },
     })
 }
 

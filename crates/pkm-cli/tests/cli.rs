@@ -69,6 +69,15 @@ fn every_example_configuration_runs() {
         );
         let summary: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
         assert_eq!(summary["command"], command.as_str());
+        if command == "place" {
+            // the study's part beyond the thesis is in the summary
+            let beyond = &summary["summary"]["beyond_the_thesis"];
+            assert!(beyond["five_axis_reference_energy_j"].as_f64().unwrap() > 0.0);
+            for key in ["energy_optimum", "stiffness_optimum"] {
+                let best = &beyond[key];
+                assert!(best.is_null() || best["min_stiffness_n_per_m"].as_f64().unwrap() > 0.0);
+            }
+        }
         assert!(out.join("report.md").is_file());
         let listed = summary["files"].as_array().unwrap();
         assert!(!listed.is_empty(), "{}", file.display());
