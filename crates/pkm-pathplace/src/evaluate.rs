@@ -261,6 +261,18 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
     /// [`Objective::Deflection`](crate::Objective::Deflection)); the model must describe the
     /// same machine (e.g. `OrthoglideStiffness` for `OrthoglideDynamics`). It costs one
     /// stiffness evaluation per sample.
+    ///
+    /// ```
+    /// use pkm_pathplace::orthoglide::{FEED_RATE, orthoglide_3axis_rectangle};
+    /// use pkm_stiffness::OrthoglideStiffness;
+    ///
+    /// let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?
+    ///     .with_stiffness(OrthoglideStiffness::assumed_3axis()?);
+    /// let s = problem.evaluate(&[0.0; 6])?.stiffness.expect("asked for");
+    /// // a few 1e6 N/m (ASSUMED sections): tens of micrometres under the 215 N radial force
+    /// assert!(s.min_stiffness > 1e6 && s.max_deflection < 1e-3);
+    /// # Ok::<(), pkm_pathplace::PathPlaceError>(())
+    /// ```
     #[must_use]
     pub fn with_stiffness(mut self, model: impl PlacementStiffness + 'static) -> Self {
         self.stiffness = Some(Arc::new(model));

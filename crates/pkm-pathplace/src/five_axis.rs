@@ -25,6 +25,29 @@
 //! The report is a [`PlacementReport`] with 5 actuators, the arm's 3 then the wrist's 2:
 //! `E_t` (4.11) and `tau_max` (4.18) run over the five motors, the shaking indices
 //! (4.13)-(4.16) are the arm's (the wrist's moving parts are inside the lumped platform).
+//!
+//! # Example
+//! The 0.03 m x 0.06 m rectangle of Table 4.6 milled with a tool tilted 20 deg from the
+//! vertical on the Orthoglide 5-axis (ASSUMED motor constants), at two placement angles:
+//! ```
+//! use nalgebra::Vector3;
+//! use pkm_motors::Regeneration;
+//! use pkm_pathplace::orthoglide::{FEED_RATE, SAMPLING_STEP, orthoglide_5axis_problem};
+//! use pkm_pathplace::{PathSamples, Placement, ToolPath};
+//!
+//! let rectangle = PathSamples::rectangle(0.06, 0.03, FEED_RATE, SAMPLING_STEP)?;
+//! let tilt = 20f64.to_radians();
+//! let direction = Vector3::new(tilt.sin(), 0.0, -tilt.cos());
+//! let tool = ToolPath::with_direction(&rectangle, direction)?;
+//! let problem = orthoglide_5axis_problem(tool, 0.1)?;
+//! let a = problem.evaluate(&[0.0, 0.0, -0.05, 0.0, 0.0, 0.0])?;
+//! let b = problem.evaluate(&[0.0, 0.0, -0.05, 1.0, 0.0, 0.0])?;
+//! assert_eq!(a.energy.len(), 5); // arm X, Y, Z, then the wrist's two motors
+//! // turning the placement turns the tool direction: the wrist joints move elsewhere
+//! assert!((a.joint_range[3].0 - b.joint_range[3].0).abs() > 1e-3);
+//! assert!(a.total_energy(Regeneration::Dissipated) > 0.0);
+//! # Ok::<(), pkm_pathplace::PathPlaceError>(())
+//! ```
 
 use nalgebra::{Rotation3, Vector3};
 use pkm_dynamics::mechanisms::wrist::wrist_body;
