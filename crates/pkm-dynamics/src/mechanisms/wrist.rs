@@ -2,13 +2,14 @@
 //! Tables 3.6-3.7, Annex A).
 
 use nalgebra::{Matrix3, Rotation3, SMatrix, Unit, Vector2, Vector3};
+pub use pkm_kinematics::mechanisms::wrist::pan_tilt_motion;
 use pkm_kinematics::mechanisms::wrist::{
-    DirectionMotion, WristBody, WristMotion, direction_motion, pan_tilt,
+    DirectionMotion, WristBody, WristMotion, direction_motion,
 };
 use pkm_kinematics::{SphericalWrist, Vector, WorkingMode};
 
 use crate::body::RigidBody;
-use crate::error::{DynamicsError, Result, ensure_finite, ensure_non_negative, ensure_positive};
+use crate::error::{Result, ensure_finite, ensure_non_negative, ensure_positive};
 use crate::inverse::{DynamicsSample, InverseDynamics, virtual_work};
 use crate::kinematics::{BodyKinematics, BodyMotion};
 use crate::load::{ExternalWrench, Gravity, THESIS_GRAVITY};
@@ -166,8 +167,8 @@ impl WristDynamics {
     ///
     /// # Errors
     /// Those of [`RigidBody::new`] for a non-physical link, and
-    /// [`DynamicsError::InvalidParameter`] for a negative rotor inertia or a non-positive
-    /// reduction ratio.
+    /// [`DynamicsError::InvalidParameter`](crate::DynamicsError::InvalidParameter) for a
+    /// negative rotor inertia or a non-positive reduction ratio.
     pub fn new(wrist: SphericalWrist, params: WristDynamicsParams) -> Result<Self> {
         let link = |l: &WristLink| RigidBody::new(l.mass, l.centre_of_mass, l.inertia);
         let rotor = |k: usize| -> Result<RigidBody> {
@@ -226,7 +227,8 @@ impl WristDynamics {
     ///
     /// # Errors
     /// Those of [`SphericalWrist::motion_of_direction`]; a singular pan/tilt parameterization
-    /// (`v = +-e_1`) gives [`DynamicsError::InvalidParameter`].
+    /// (`v = +-Z_1`) gives [`KinematicsError::InvalidDirection`](pkm_kinematics::KinematicsError::InvalidDirection)
+    /// (from [`pan_tilt_motion`]).
     pub fn state(&self, d: &DirectionMotion, mode: WorkingMode) -> Result<MotionState<2>> {
         state_of(d, &self.wrist.motion_of_direction(d, mode)?)
     }
@@ -309,8 +311,9 @@ impl WristDynamics {
     /// workpiece exerts on the tool.
     ///
     /// # Errors
-    /// [`DynamicsError::NonFinite`] and [`DynamicsError::InvalidParameter`] for a negative
-    /// `l_c`; those of [`WristDynamics::motion`].
+    /// [`DynamicsError::NonFinite`](crate::DynamicsError::NonFinite) and
+    /// [`DynamicsError::InvalidParameter`](crate::DynamicsError::InvalidParameter) for a
+    /// negative `l_c`; those of [`WristDynamics::motion`].
     pub fn machining_wrench(
         &self,
         state: &MotionState<2>,
@@ -325,37 +328,6 @@ impl WristDynamics {
         // the terminal frame is (e_3, e_5, e_3 x e_5): e_5 is its y axis
         ExternalWrench::force_at(wrist_body::TERMINAL, Vector3::new(0.0, l_c, 0.0), force)
     }
-}
-
-/// Pan/tilt angles (3.8) with their first and second time derivatives for a motion of the
-/// unit direction `v`.
-///
-/// # Errors
-/// [`DynamicsError::InvalidParameter`] on the poles `v = +-Z_1` where pan is undefined.
-pub fn pan_tilt_motion(d: &DirectionMotion) -> Result<(Vector<2>, Vector<2>, Vector<2>)> {
-    let (v, vd, vdd) = (d.v, d.v_dot, d.v_ddot);
-    let rho2 = v.x * v.x + v.y * v.y;
-    if rho2 <= 1e-16 {
-        return Err(DynamicsError::InvalidParameter {
-            name: "v_z",
-            value: v.z,
-            reason: "pan/tilt angles are singular on the poles v = +-Z_1",
-        });
-    }
-    let x = pan_tilt(&v)?;
-    let cross = v.x * vd.y - v.y * vd.x;
-    let pan_rate = cross / rho2;
-    let pan_accel = (v.x * vdd.y - v.y * vdd.x) / rho2
-        - cross * 2.0 * (v.x * vd.x + v.y * vd.y) / (rho2 * rho2);
-    let c2 = 1.0 - v.z * v.z;
-    let c = c2.sqrt();
-    let tilt_rate = vd.z / c;
-    let tilt_accel = vdd.z / c + vd.z * vd.z * v.z / (c2 * c);
-    Ok((
-        x,
-        Vector2::new(pan_rate, tilt_rate),
-        Vector2::new(pan_accel, tilt_accel),
-    ))
 }
 
 /// A frame with `z` along the unit vector `axis`.

@@ -5,7 +5,7 @@ mod motion;
 mod pan_tilt;
 
 pub use motion::{BodyRates, WristBody, WristMotion};
-pub use pan_tilt::{DirectionMotion, direction, direction_motion, pan_tilt};
+pub use pan_tilt::{DirectionMotion, direction, direction_motion, pan_tilt, pan_tilt_motion};
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

@@ -85,3 +85,37 @@ pub fn direction_motion(
         v_ddot: jac * xddot + curvature,
     })
 }
+
+/// The inverse of [`direction_motion`]: pan/tilt angles (3.8) with their first and second
+/// time derivatives for a motion `d` of the unit direction `v` (with `rho^2 = v_x^2 + v_y^2`,
+/// `pan_dot = (v_x v_y_dot - v_y v_x_dot) / rho^2`, `tilt_dot = v_z_dot / cos(tilt)`, and
+/// their derivatives).
+///
+/// # Errors
+/// [`KinematicsError::InvalidDirection`](crate::KinematicsError::InvalidDirection) on the
+/// poles `v = +-Z_1`, where the pan angle is undefined; those of [`pan_tilt`].
+pub fn pan_tilt_motion(d: &DirectionMotion) -> Result<(Vector<2>, Vector<2>, Vector<2>)> {
+    let (v, vd, vdd) = (d.v, d.v_dot, d.v_ddot);
+    let rho2 = v.x * v.x + v.y * v.y;
+    if rho2 <= 1e-16 {
+        return Err(crate::KinematicsError::InvalidDirection {
+            direction: [v.x, v.y, v.z],
+            norm: v.norm(),
+            reason: "pan/tilt angles are singular on the poles v = +-Z_1",
+        });
+    }
+    let x = pan_tilt(&v)?;
+    let cross = v.x * vd.y - v.y * vd.x;
+    let pan_rate = cross / rho2;
+    let pan_accel = (v.x * vdd.y - v.y * vdd.x) / rho2
+        - cross * 2.0 * (v.x * vd.x + v.y * vd.y) / (rho2 * rho2);
+    let c2 = 1.0 - v.z * v.z;
+    let c = c2.sqrt();
+    let tilt_rate = vd.z / c;
+    let tilt_accel = vdd.z / c + vd.z * vd.z * v.z / (c2 * c);
+    Ok((
+        x,
+        Vector::<2>::new(pan_rate, tilt_rate),
+        Vector::<2>::new(pan_accel, tilt_accel),
+    ))
+}
