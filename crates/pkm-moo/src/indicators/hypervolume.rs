@@ -15,10 +15,13 @@ use crate::error::{MooError, Result};
 /// * `d = 4`: a sweep over the fourth objective that adds each point's exclusive 3-D
 ///   contribution to the running 3-D volume (the idea of HV4D, Guerreiro, Fonseca and
 ///   Emmerich, CCCG 2012, and HV4D+, Guerreiro and Fonseca, IEEE TEVC 22(3), 2018). The
-///   3-D set keeps only its non-dominated points, sorted by x and by z; a contribution is
-///   the point's (x, y) box minus the staircase of the points below it in z (built in one
-///   pass in x order), then a sweep in z over the points above, stopped as soon as the box
-///   is covered: `O(n^2)` passes plus `O(log n)` insertions per swept point;
+///   3-D set keeps only its mutually non-dominated points, in two vectors sorted by x and
+///   by z; a contribution is the point's (x, y) box minus the staircase of the points below
+///   it in z (built in one pass in x order, which also finds a dominated point), then a
+///   sweep in z over the points above, stopped at the first one that covers the box, which
+///   also counts the points to drop: one linear pass per point, `O(n^2)` comparisons in
+///   all, plus a binary search and a move of the staircase's tail per swept point and a
+///   move of each vector's tail per inserted point;
 /// * `d >= 5`: WFG (While, Bradstreet and Barone, IEEE TEVC 16(1), 2012), each point's
 ///   exclusive contribution computed in one dimension less from its non-dominated limit
 ///   set, down to the 4-D routine.
@@ -172,7 +175,7 @@ impl Staircase for TreeStairs {
 struct VecStairs(Vec<(f64, f64)>);
 
 impl VecStairs {
-    /// [`Staircase::insert`] with one binary search and one move of the tail.
+    /// [`Staircase::insert`] with one binary search and at most one move of the tail.
     fn insert(&mut self, px: f64, py: f64, rx: f64, ry: f64) -> f64 {
         let v = &mut self.0;
         let i = v.partition_point(|&(a, _)| a < px);
@@ -192,7 +195,12 @@ impl VecStairs {
             j += 1;
         }
         added += (v.get(j).map_or(rx, |q| q.0) - cx) * (ch - py);
-        v.splice(i..j, std::iter::once((px, py)));
+        if j == i {
+            v.insert(i, (px, py));
+        } else {
+            v[i] = (px, py);
+            v.drain(i + 1..j);
+        }
         added
     }
 }
@@ -213,39 +221,55 @@ fn hv3(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     vol
 }
 
-/// Exclusive 3-D contribution of `p` to the points `s`, given sorted by increasing z
-/// (`by_z`) and by increasing x (`by_x`).
+/// Exclusive 3-D contribution of `p` to the points `s`, mutually non-dominated (no point
+/// weakly dominates another) and given sorted by increasing z (`by_z`) and by increasing x
+/// (`by_x`): `None` if a point of `s` weakly dominates `p` (the contribution is then 0).
 ///
 /// The points below `p` in z are clipped to `p`'s (x, y) box and reduced to their staircase
-/// in one pass in x order; the points above are then swept in z, each inserted into the
-/// staircase, until `p`'s box is covered or the reference is reached.
+/// in one pass in x order, stopped once the staircase reaches `p`'s y; the points above are
+/// then swept in z, each inserted into the staircase, until one of them covers `p`'s box
+/// (its x and y are at most `p`'s) or the reference is reached. A point `q` that `p`
+/// dominates and that lies above `p` is met before the covering point `c`: were it after it,
+/// `c` would weakly dominate `q`. So the sweep, and the points level with `p` in z, count all
+/// of them (were `s` not mutually non-dominated, the count could only be short, which would
+/// leave redundant points in the set but not change any volume).
 fn contribution3(
     p: &[f64],
     by_z: &[[f64; 3]],
     by_x: &[[f64; 3]],
     r: &[f64],
     stairs: &mut VecStairs,
-) -> f64 {
+) -> Option<Contribution> {
     let st = &mut stairs.0;
     st.clear();
-    // the lowest clipped y among the points with x <= p's x
-    let mut y = r[1];
-    let mut rest = by_x.len();
-    for (k, q) in by_x.iter().enumerate() {
-        if q[0] > p[0] {
-            rest = k;
-            break;
+    // the lowest y among the points below p with x <= p's x: p is dominated if this y is
+    // at most p's, else it is also the lowest clipped y (the inputs are finite: plain
+    // comparisons, without branches, as their outcomes are unpredictable)
+    let rest = by_x.partition_point(|q| q[0] <= p[0]);
+    let low = |y: f64, q: &[f64; 3]| if (q[2] <= p[2]) & (q[1] < y) { q[1] } else { y };
+    // four independent minima, so that consecutive points do not wait on each other
+    let mut lanes = [r[1]; 4];
+    let chunks = by_x[..rest].chunks_exact(4);
+    let tail = chunks.remainder();
+    for c in chunks {
+        for (y, q) in lanes.iter_mut().zip(c) {
+            *y = low(*y, q);
         }
-        if q[2] <= p[2] {
-            y = y.min(q[1].max(p[1]));
-        }
+    }
+    let y = lanes[0].min(lanes[1]).min(lanes[2].min(lanes[3]));
+    let mut y = tail.iter().fold(y, low);
+    if y <= p[1] {
+        return None;
     }
     if y < r[1] {
         st.push((p[0], y));
     }
     for q in &by_x[rest..] {
-        if q[2] <= p[2] && q[1].max(p[1]) < y {
-            y = q[1].max(p[1]);
+        if y == p[1] {
+            break;
+        }
+        if (q[2] <= p[2]) & (q[1] < y) {
+            y = if q[1] > p[1] { q[1] } else { p[1] };
             match st.last_mut() {
                 Some(last) if last.0 == q[0] => last.1 = y,
                 _ => st.push((q[0], y)),
@@ -258,42 +282,74 @@ fn contribution3(
         .map(|(k, &(x, y))| (st.get(k + 1).map_or(r[0], |n| n.0) - x) * (r[1] - y))
         .sum();
     let mut free = (r[0] - p[0]) * (r[1] - p[1]) - covered;
+    let above = by_z.partition_point(|q| q[2] <= p[2]);
+    let in_box = |q: &&[f64; 3]| q[0] >= p[0] && q[1] >= p[1];
+    let mut dominated = by_z[..above]
+        .iter()
+        .rev()
+        .take_while(|q| q[2] == p[2])
+        .filter(in_box)
+        .count();
+    let found = |volume, dominated| Contribution {
+        volume,
+        dominated,
+        at_x: rest,
+        at_z: above,
+    };
     let (mut z, mut c) = (p[2], 0.0);
-    for q in &by_z[by_z.partition_point(|q| q[2] <= p[2])..] {
-        if stairs.0.first() == Some(&(p[0], p[1])) {
-            return c;
-        }
+    for q in &by_z[above..] {
         c += free * (q[2] - z);
+        dominated += usize::from(in_box(&q));
+        if q[0] <= p[0] && q[1] <= p[1] {
+            return Some(found(c, dominated));
+        }
         z = q[2];
         free -= stairs.insert(q[0].max(p[0]), q[1].max(p[1]), r[0], r[1]);
     }
-    if stairs.0.first() == Some(&(p[0], p[1])) {
-        return c;
-    }
-    c + free * (r[2] - z)
+    Some(found(c + free * (r[2] - z), dominated))
 }
 
-/// Replaces the points of `list` (sorted by coordinate `k`) that `p` weakly dominates by `p`,
-/// placed after its equals in coordinate `k`, and returns how many were dropped. Only points
-/// with `q[k] >= p[k]` can be dominated, so the scan starts there; with `scan = false` `p` is
-/// only inserted (the caller knows that nothing is dominated).
-fn replace_dominated(list: &mut Vec<[f64; 3]>, p: [f64; 3], k: usize, scan: bool) -> usize {
-    let from = list.partition_point(|q| q[k] < p[k]);
-    let len = list.len();
-    if scan {
-        let mut kept = from;
-        for i in from..len {
-            let q = list[i];
-            if !(p[0] <= q[0] && p[1] <= q[1] && p[2] <= q[2]) {
+/// What [`contribution3`] finds for a point that no point of the 3-D set dominates.
+struct Contribution {
+    /// Exclusive 3-D contribution, units of the objectives cubed.
+    volume: f64,
+    /// Number of points of the set that the point weakly dominates.
+    dominated: usize,
+    /// Index after the points with x at most the point's in the list sorted by x.
+    at_x: usize,
+    /// Index after the points with z at most the point's in the list sorted by z.
+    at_z: usize,
+}
+
+/// Removes from `list` (sorted by coordinate `k`) the `dominated` points that `p` weakly
+/// dominates and inserts `p` after its equals in coordinate `k`, at index `at` if nothing
+/// is removed. Only points with `q[k] >= p[k]` can be dominated, so the scan starts there
+/// and stops at the last of them.
+fn replace_dominated(list: &mut Vec<[f64; 3]>, p: [f64; 3], k: usize, dominated: usize, at: usize) {
+    if dominated > 0 {
+        let len = list.len();
+        let mut kept = list.partition_point(|q| q[k] < p[k]);
+        let mut read = kept;
+        let mut gone = 0;
+        while gone < dominated && read < len {
+            let q = list[read];
+            if p[0] <= q[0] && p[1] <= q[1] && p[2] <= q[2] {
+                gone += 1;
+            } else {
                 list[kept] = q;
                 kept += 1;
             }
+            read += 1;
         }
-        list.truncate(kept);
+        list.copy_within(read.., kept);
+        list.truncate(len - gone);
     }
-    let at = list.partition_point(|q| q[k] <= p[k]);
+    let at = if dominated > 0 {
+        list.partition_point(|q| q[k] <= p[k])
+    } else {
+        at
+    };
     list.insert(at, p);
-    len + 1 - list.len()
 }
 
 fn hv4(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
@@ -304,10 +360,14 @@ fn hv4(mut pts: Vec<&[f64]>, r: &[f64]) -> f64 {
     let (mut v3, mut vol) = (0.0, 0.0);
     for i in 0..pts.len() {
         let p = pts[i];
-        v3 += contribution3(p, &by_z, &by_x, r, &mut stairs);
-        // the 3-D union is unchanged by dropping the points p weakly dominates
-        let dropped = replace_dominated(&mut by_z, [p[0], p[1], p[2]], 2, true);
-        replace_dominated(&mut by_x, [p[0], p[1], p[2]], 0, dropped > 0);
+        // a point weakly dominated in (x, y, z) adds nothing now or later, and the 3-D union
+        // is unchanged by dropping the points that p weakly dominates
+        if let Some(c) = contribution3(p, &by_z, &by_x, r, &mut stairs) {
+            v3 += c.volume;
+            let p3 = [p[0], p[1], p[2]];
+            replace_dominated(&mut by_z, p3, 2, c.dominated, c.at_z);
+            replace_dominated(&mut by_x, p3, 0, c.dominated, c.at_x);
+        }
         let next = if i + 1 < pts.len() {
             pts[i + 1][3]
         } else {
@@ -478,5 +538,24 @@ mod tests {
                 );
             }
         }
+    }
+
+    #[test]
+    fn contribution3_counts_the_points_it_dominates() {
+        // a: level with p in z and dominated by it; b: above and dominated; c: not dominated
+        let (a, b, c) = ([0.5, 0.6, 0.5], [0.6, 0.5, 0.8], [0.1, 0.9, 0.9]);
+        let (by_z, by_x) = (vec![a, b, c], vec![c, a, b]);
+        let (p, r) = ([0.4, 0.4, 0.5], [1.0; 3]);
+        let mut stairs = VecStairs::default();
+        let found = contribution3(&p, &by_z, &by_x, &r, &mut stairs).unwrap();
+        assert_eq!(found.dominated, 2);
+        assert_eq!((found.at_x, found.at_z), (1, 1));
+        // the exclusive contribution by the 3-D sweep: hv(set + p) - hv(set)
+        let with = hypervolume(&[a, b, c, p], &r).unwrap();
+        let without = hypervolume(&[a, b, c], &r).unwrap();
+        assert!((found.volume - (with - without)).abs() < 1e-15);
+        // a point that a dominates contributes nothing and is reported as dominated
+        let q = [0.7, 0.7, 0.9];
+        assert!(contribution3(&q, &by_z, &by_x, &r, &mut stairs).is_none());
     }
 }
