@@ -281,4 +281,8 @@ fn public_types_are_send_and_sync() {
     check::<PathSamples>();
     check::<PathPlaceError>();
     check::<pkm_pathplace::MultiResult>();
+    check::<pkm_pathplace::FiveAxisProblem<OrthoglideDynamics, pkm_dynamics::WristDynamics>>();
+    check::<pkm_pathplace::ToolPath>();
+    check::<pkm_pathplace::PathStiffness>();
+    check::<pkm_pathplace::beyond::BeyondResults>();
 }
