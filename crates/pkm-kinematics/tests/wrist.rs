@@ -553,7 +553,7 @@ fn public_types_are_send_and_sync() {
     check::<DirectionMotion>();
 }
 
-/// `WristMotion::angular_jacobian` maps the actuated rates onto each body's angular velocity
+/// `WristMotion::angular_jacobians` map the actuated rates onto each body's angular velocity
 /// of `motion_at_joints`, along Traj-II (whose rates turn through every direction of the
 /// plane of the two actuated rates) in both working modes of each actuator.
 #[test]
@@ -573,8 +573,9 @@ fn angular_jacobians_give_the_body_rates() {
                 continue;
             };
             let rates = Vector2::new(motion.theta_dot[0], motion.theta_dot[1]);
-            for body in WristBody::ALL {
-                let omega = motion.angular_jacobian(body).unwrap() * rates;
+            let jacobians = motion.angular_jacobians().unwrap();
+            for (body, jacobian) in WristBody::ALL.into_iter().zip(jacobians) {
+                let omega = jacobian * rates;
                 let expected = motion.body(body).omega;
                 assert!(
                     (omega - expected).norm() <= 1e-12 * (1.0 + expected.norm()),

@@ -5,14 +5,16 @@
 use std::sync::Arc;
 
 use nalgebra::Vector3;
-use pkm_dynamics::{ExternalWrench, MotionState, cutting_wrench};
+use pkm_dynamics::{ExternalWrench, MotionState};
 use pkm_kinematics::indices::inverse_condition_number;
 use pkm_kinematics::trajectory::PathPlacement;
-use pkm_kinematics::{KinematicsError, Mechanism, WorkingMode};
+use pkm_kinematics::{JointLimits, KinematicsError, Mechanism, Vector, WorkingMode};
 use pkm_motors::{DriveChain, EnergyBreakdown, MotorMap, Regeneration};
 
 use crate::error::{PathPlaceError, Result};
-use crate::model::{ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementStiffness};
+use crate::model::{
+    ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementStiffness, feed_force,
+};
 use crate::path::PathSamples;
 use crate::variables::{PlacementVariables, placement_of};
 
@@ -102,6 +104,17 @@ pub struct PathStiffness {
 }
 
 impl PlacementReport {
+    /// Appends the actuators of `summary` after those already listed.
+    pub(crate) fn append_actuators(&mut self, summary: ActuatorSummary) {
+        self.energy.extend(summary.energy);
+        self.actuator_work += summary.work;
+        self.joint_range.extend(summary.range);
+        self.peak_rate.extend(summary.rate);
+        self.peak_torque.extend(summary.torque);
+        self.constraints.extend(summary.constraints);
+        self.violations.extend(summary.violations);
+    }
+
     /// Total electric energy `E_t` (J), eq. (4.11), under the regeneration mode.
     #[must_use]
     pub fn total_energy(&self, mode: Regeneration) -> f64 {
@@ -374,18 +387,10 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
                 .evaluate_placement(&state, wrench.as_slice())?;
             let limbs = limbs.unwrap_or([sample.shaking_force, Vector3::zeros(), Vector3::zeros()]);
             acc.add_shaking(&limbs);
-            log.push(
-                s.time,
-                state.q().as_slice(),
-                state.qdot().as_slice(),
-                state.qddot().as_slice(),
-                sample.actuator_forces.as_slice(),
-            )?;
+            log.push(s.time, &state, &sample.actuator_forces)?;
         }
-        let joint = self.dynamics.mechanism().joint_limits();
         let actuators = log.finish(
-            &self.drives,
-            (joint.min.as_slice(), joint.max.as_slice()),
+            &self.dynamics.mechanism().joint_limits(),
             (&self.limits.rate(), &self.limits.torque()),
             0,
         )?;
@@ -395,23 +400,25 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             .zip(&acc.limb_max)
             .map(|(lo, hi)| (hi - lo).norm())
             .sum();
-        Ok(PlacementReport {
+        let mut report = PlacementReport {
             placement: *values,
-            energy: actuators.energy,
-            actuator_work: actuators.work,
+            energy: Vec::new(),
+            actuator_work: 0.0,
             shaking_variation,
             shaking_max: acc.shaking_max,
-            joint_range: actuators.range,
-            peak_rate: actuators.rate,
-            peak_torque: actuators.torque,
+            joint_range: Vec::new(),
+            peak_rate: Vec::new(),
+            peak_torque: Vec::new(),
             min_inverse_condition: self.conditioning.then_some(acc.conditioning),
             stiffness: self.stiffness.as_ref().map(|_| PathStiffness {
                 min_stiffness: acc.min_stiffness,
                 max_deflection: acc.max_deflection,
             }),
-            constraints: actuators.constraints,
-            violations: actuators.violations,
-        })
+            constraints: Vec::new(),
+            violations: Vec::new(),
+        };
+        report.append_actuators(actuators);
+        Ok(report)
     }
 
     /// IKM, IVM and the joint accelerations at sample `k` placed by `placement`.
@@ -431,8 +438,8 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         Ok(MotionState::new(s.x, s.xdot, s.xddot, q, qdot, qddot)?)
     }
 
-    /// The cutting wrench at a state, if there is a cutting load
-    /// ([`cutting_wrench`] of `pkm-dynamics` with the placed tool axis `axis`).
+    /// The cutting wrench at a state, if there is a cutting load ([`feed_force`] with the
+    /// placed tool axis `axis`, at the load's point).
     fn wrench(
         &self,
         axis: &Vector3<f64>,
@@ -443,16 +450,11 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
         let Some(cut) = &self.cutting else {
             return Ok(None);
         };
-        let across = state.xdot() - axis * axis.dot(state.xdot());
-        if across.norm() <= 1e-12 * state.xdot().norm() || across.norm() == 0.0 {
-            return Err(PathPlaceError::NoFeedDirection { sample, time });
-        }
-        Ok(Some(cutting_wrench(
+        let force = feed_force(&cut.forces(), axis, state.xdot(), sample, time)?;
+        Ok(Some(ExternalWrench::force_at(
             cut.body(),
             cut.point(),
-            axis,
-            state.xdot(),
-            &cut.forces(),
+            force,
         )?))
     }
 }
@@ -496,7 +498,8 @@ impl Accumulator {
 /// The motor torque and speed of each actuator at every sample, the joint extremes and the
 /// actuators' mechanical work: what the energy (4.10), the peak torque (4.18) and the
 /// constraints (4.20) are computed from, for any number of actuators.
-pub(crate) struct ActuatorLog {
+pub(crate) struct ActuatorLog<'a, const N: usize> {
+    drives: &'a [DriveChain; N],
     maps: Vec<MotorMap>,
     time: Vec<f64>,
     torque: Vec<Vec<f64>>,
@@ -519,37 +522,36 @@ pub(crate) struct ActuatorSummary {
     pub(crate) violations: Vec<Violation>,
 }
 
-impl ActuatorLog {
+impl<'a, const N: usize> ActuatorLog<'a, N> {
     /// An empty log for `drives` (one per actuator), room for `samples` samples; each
     /// drive's constants are computed once ([`DriveChain::motor_map`]).
-    pub(crate) fn new(drives: &[DriveChain], samples: usize) -> Self {
-        let n = drives.len();
+    pub(crate) fn new(drives: &'a [DriveChain; N], samples: usize) -> Self {
         Self {
+            drives,
             maps: drives.iter().map(DriveChain::motor_map).collect(),
             time: Vec::with_capacity(samples),
-            torque: vec![Vec::with_capacity(samples); n],
-            speed: vec![Vec::with_capacity(samples); n],
-            range: vec![(f64::INFINITY, f64::NEG_INFINITY); n],
-            rate: vec![0.0; n],
-            peak: vec![0.0; n],
+            torque: vec![Vec::with_capacity(samples); N],
+            speed: vec![Vec::with_capacity(samples); N],
+            range: vec![(f64::INFINITY, f64::NEG_INFINITY); N],
+            rate: vec![0.0; N],
+            peak: vec![0.0; N],
             work: 0.0,
             previous_power: None,
         }
     }
 
-    /// Records one sample at `time` (s): joint positions, rates and accelerations and the
-    /// actuator forces (N or N m) of every actuator, mapped to the motors.
+    /// Records one sample at `time` (s): the joint motion of `state` and the actuator forces
+    /// (N or N m) of every actuator, mapped to the motors.
     ///
     /// # Errors
     /// [`PathPlaceError::Motors`] from the drive model.
     pub(crate) fn push(
         &mut self,
         time: f64,
-        q: &[f64],
-        qdot: &[f64],
-        qddot: &[f64],
-        force: &[f64],
+        state: &MotionState<N>,
+        force: &Vector<N>,
     ) -> Result<()> {
+        let (q, qdot, qddot) = (state.q(), state.qdot(), state.qddot());
         self.time.push(time);
         let mut power = 0.0;
         for (i, map) in self.maps.iter().enumerate() {
@@ -570,23 +572,22 @@ impl ActuatorLog {
     }
 
     /// The electric energy of each motor and the constraints (4.20) against the joint
-    /// bounds `joint = (min, max)` and the `limits = (rate, torque)` of each actuator; the
-    /// violations number the actuators from `first`.
+    /// bounds `joint` and the `limits = (rate, torque)` of each actuator; the violations
+    /// number the actuators from `first`.
     ///
     /// # Errors
     /// [`PathPlaceError::Motors`] from the electric model.
     pub(crate) fn finish(
         self,
-        drives: &[DriveChain],
-        joint: (&[f64], &[f64]),
-        limits: (&[f64], &[f64]),
+        joint: &JointLimits<N>,
+        limits: (&[f64; N], &[f64; N]),
         first: usize,
     ) -> Result<ActuatorSummary> {
-        let n = drives.len();
-        let mut energy = Vec::with_capacity(n);
-        let mut constraints = Vec::with_capacity(4 * n);
+        let joint = (joint.min.as_slice(), joint.max.as_slice());
+        let mut energy = Vec::with_capacity(N);
+        let mut constraints = Vec::with_capacity(4 * N);
         let mut violations = Vec::new();
-        for (i, drive) in drives.iter().enumerate() {
+        for (i, drive) in self.drives.iter().enumerate() {
             let c = drive.motor().require_electric()?;
             energy.push(pkm_motors::electric::energy(
                 c,

@@ -58,8 +58,8 @@ use pkm_motors::{DriveChain, Regeneration};
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
 use crate::evaluate::{ActuatorLog, Placement, PlacementProblem, PlacementReport};
-use crate::model::PlacementDynamics;
-use crate::path::PathSamples;
+use crate::model::{PlacementDynamics, feed_force};
+use crate::path::{PathSamples, check_samples};
 use crate::variables::{PlacementVariables, placement_of};
 
 /// A 5-axis tool path in its frame `F_p`: tool-tip motion and unit tool direction (from the
@@ -80,7 +80,7 @@ impl ToolPath {
     /// value), [`PathPlaceError::DimensionMismatch`] for fewer than two.
     pub fn new(states: Vec<ToolState>) -> Result<Self> {
         // the tip motion is checked as a 3-axis path
-        PathSamples::new(states.iter().map(|s| s.tip).collect())?;
+        check_samples(states.len(), states.iter().map(|s| &s.tip))?;
         for (k, s) in states.iter().enumerate() {
             let finite = s
                 .direction
@@ -100,15 +100,13 @@ impl ToolPath {
     }
 
     /// `trajectory` (e.g. Traj-I or Traj-II of sec. 3.2) sampled every `step` seconds, both
-    /// ends included.
+    /// ends included ([`ToolTrajectory::sample_tool_every`]).
     ///
     /// # Errors
-    /// [`PathPlaceError::InvalidParameter`] for a non-positive step;
-    /// [`PathPlaceError::Kinematics`] from the trajectory.
+    /// [`PathPlaceError::Kinematics`] from the sampling (a non-positive step) and the
+    /// trajectory.
     pub fn from_trajectory(trajectory: &dyn ToolTrajectory, step: f64) -> Result<Self> {
-        let step = ensure_positive("time step", step)?;
-        let intervals = (trajectory.duration() / step - 1e-9).ceil().max(1.0) as usize;
-        Self::new(trajectory.sample_tool(intervals + 1)?)
+        Self::new(trajectory.sample_tool_every(step)?)
     }
 
     /// The 3-axis `path` with the tool held along the constant `direction` (any non-zero
@@ -355,14 +353,13 @@ impl<D: PlacementDynamics, O: OrienterDynamics> FiveAxisProblem<D, O> {
         let Some((forces, _)) = &self.cutting else {
             return Ok(None);
         };
-        let across = t.tip.xdot - t.direction * t.direction.dot(&t.tip.xdot);
-        if across.norm() <= 1e-12 * t.tip.xdot.norm() || across.norm() == 0.0 {
-            return Err(PathPlaceError::NoFeedDirection {
-                sample: k,
-                time: t.tip.time,
-            });
-        }
-        Ok(Some(forces.force(&-t.direction, &t.tip.xdot)?))
+        Ok(Some(feed_force(
+            forces,
+            &-t.direction,
+            &t.tip.xdot,
+            k,
+            t.tip.time,
+        )?))
     }
 }
 
@@ -422,28 +419,13 @@ impl<D: PlacementDynamics, O: OrienterDynamics> Placement for FiveAxisProblem<D,
                 .dynamics
                 .direction_dynamics(&d, o.mode, f.map(|f| o.mounting * f), self.tool_length)
                 .map_err(at)?;
-            log.push(
-                t.tip.time,
-                state.q().as_slice(),
-                state.qdot().as_slice(),
-                state.qddot().as_slice(),
-                tau.as_slice(),
-            )?;
+            log.push(t.tip.time, &state, &tau)?;
         }
-        let joint = o.dynamics.orienter_joint_limits();
-        let wrist = log.finish(
-            &o.drives,
-            (joint.min.as_slice(), joint.max.as_slice()),
+        report.append_actuators(log.finish(
+            &o.dynamics.orienter_joint_limits(),
             (&o.rate, &o.torque),
             3,
-        )?;
-        report.energy.extend(wrist.energy);
-        report.actuator_work += wrist.work;
-        report.joint_range.extend(wrist.range);
-        report.peak_rate.extend(wrist.rate);
-        report.peak_torque.extend(wrist.torque);
-        report.constraints.extend(wrist.constraints);
-        report.violations.extend(wrist.violations);
+        )?);
         Ok(report)
     }
 }

@@ -124,6 +124,27 @@ impl ActuatorLimits {
     }
 }
 
+/// The force (N, base frame) of `forces` on the tool for the tool axis `axis` (unit, from
+/// the workpiece to the spindle) and the feed along `feed` (the tool-tip velocity) at sample
+/// `sample` (time `time`, s): [`CuttingForces::force`].
+///
+/// # Errors
+/// [`PathPlaceError::NoFeedDirection`] when the tip does not move across the tool axis;
+/// [`PathPlaceError::Dynamics`] for non-finite input.
+pub(crate) fn feed_force(
+    forces: &CuttingForces,
+    axis: &Vector3<f64>,
+    feed: &Vector3<f64>,
+    sample: usize,
+    time: f64,
+) -> Result<Vector3<f64>> {
+    let across = feed - axis * axis.dot(feed);
+    if across.norm() <= 1e-12 * feed.norm() || across.norm() == 0.0 {
+        return Err(PathPlaceError::NoFeedDirection { sample, time });
+    }
+    Ok(forces.force(axis, feed)?)
+}
+
 /// Cutting forces of sec. 4.3.2 applied at a point of a body, along the feed direction (the
 /// tool-tip velocity) and a tool axis fixed in the path frame; the force is
 /// [`CuttingForces::force`] of `pkm-dynamics`.

@@ -23,35 +23,7 @@ impl PathSamples {
     /// # Errors
     /// [`PathPlaceError::InvalidParameter`] naming the first bad time or value.
     pub fn new(states: Vec<CartesianState>) -> Result<Self> {
-        if states.len() < 2 {
-            return Err(PathPlaceError::DimensionMismatch {
-                what: "path samples (at least)",
-                expected: 2,
-                found: states.len(),
-            });
-        }
-        for (k, s) in states.iter().enumerate() {
-            let finite = s.time.is_finite()
-                && s.x
-                    .iter()
-                    .chain(&s.xdot)
-                    .chain(&s.xddot)
-                    .all(|v| v.is_finite());
-            if !finite {
-                return Err(PathPlaceError::InvalidParameter {
-                    name: "path sample",
-                    value: k as f64,
-                    reason: "has a non-finite time, position, velocity or acceleration",
-                });
-            }
-            if k > 0 && s.time <= states[k - 1].time {
-                return Err(PathPlaceError::InvalidParameter {
-                    name: "path sample time",
-                    value: s.time,
-                    reason: "must be strictly increasing",
-                });
-            }
-        }
+        check_samples(states.len(), states.iter())?;
         Ok(Self { states })
     }
 
@@ -173,4 +145,48 @@ impl PathSamples {
                 .collect(),
         }
     }
+}
+
+/// The checks of [`PathSamples::new`] on `count` samples: at least two, finite, strictly
+/// increasing time.
+///
+/// # Errors
+/// [`PathPlaceError::InvalidParameter`] naming the first bad time or value,
+/// [`PathPlaceError::DimensionMismatch`] for fewer than two.
+pub(crate) fn check_samples<'a>(
+    count: usize,
+    states: impl Iterator<Item = &'a CartesianState>,
+) -> Result<()> {
+    if count < 2 {
+        return Err(PathPlaceError::DimensionMismatch {
+            what: "path samples (at least)",
+            expected: 2,
+            found: count,
+        });
+    }
+    let mut previous = f64::NEG_INFINITY;
+    for (k, s) in states.enumerate() {
+        let finite = s.time.is_finite()
+            && s.x
+                .iter()
+                .chain(&s.xdot)
+                .chain(&s.xddot)
+                .all(|v| v.is_finite());
+        if !finite {
+            return Err(PathPlaceError::InvalidParameter {
+                name: "path sample",
+                value: k as f64,
+                reason: "has a non-finite time, position, velocity or acceleration",
+            });
+        }
+        if s.time <= previous {
+            return Err(PathPlaceError::InvalidParameter {
+                name: "path sample time",
+                value: s.time,
+                reason: "must be strictly increasing",
+            });
+        }
+        previous = s.time;
+    }
+    Ok(())
 }

@@ -137,14 +137,6 @@ pub mod wrist_body {
     pub const ROTOR_2: usize = 5;
 }
 
-/// Links in body-index order, with the kinematic body they follow.
-const LINKS: [WristBody; 4] = [
-    WristBody::ProximalI,
-    WristBody::ProximalII,
-    WristBody::Terminal,
-    WristBody::Distal,
-];
-
 /// Rigid-body model of the 2-dof spherical wrist on [`SphericalWrist`]: proximal I and II,
 /// terminal, distal and the two actuator rotors (bodies in the order of [`wrist_body`]), in the
 /// wrist base frame `R_1` with its origin at the wrist centre.
@@ -257,19 +249,20 @@ impl WristDynamics {
 
     /// The body motions of [`BodyKinematics::for_each_body_motion`] for the wrist kinematics
     /// `motion`: the links' angular velocity Jacobians are
-    /// [`WristMotion::angular_jacobian`], the rotors' `eta_k e_k` on their own actuator.
+    /// [`WristMotion::angular_jacobians`], the rotors' `eta_k e_k` on their own actuator.
     fn visit_bodies(
         &self,
         motion: &WristMotion,
         visit: &mut dyn FnMut(usize, &BodyMotion<2>),
     ) -> Result<()> {
-        for (index, body) in LINKS.iter().enumerate() {
-            let rates = motion.body(*body);
-            let jacobian = motion.angular_jacobian(*body)?;
+        // the links' body indices (`wrist_body`) are their order in `WristBody::ALL`
+        let jacobians = motion.angular_jacobians()?;
+        for (index, (body, jacobian)) in WristBody::ALL.into_iter().zip(jacobians).enumerate() {
+            let rates = motion.body(body);
             visit(
                 index,
                 &BodyMotion::rotating(
-                    motion.body_frame(*body),
+                    motion.body_frame(body),
                     rates.omega,
                     rates.omega_dot,
                     jacobian,

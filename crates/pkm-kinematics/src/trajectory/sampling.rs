@@ -189,15 +189,23 @@ impl Trajectory {
     /// # Errors
     /// [`KinematicsError::InvalidParameter`] for a non-positive step.
     pub fn sample_every(&self, step: f64) -> Result<Vec<CartesianState>> {
-        let step = ensure_positive("time step", step)?;
-        let intervals = (self.duration / step - 1e-9).ceil().max(1.0) as usize;
-        let mut out = Vec::with_capacity(intervals + 1);
-        for k in 0..intervals {
-            out.push(self.state_at(k as f64 * step)?);
-        }
-        out.push(self.state_at(self.duration)?);
-        Ok(out)
+        times_every(self.duration, step)?
+            .map(|t| self.state_at(t))
+            .collect()
     }
+}
+
+/// The times `0, step, 2 step, ...` below `duration`, then `duration` itself (a last
+/// interval shorter than `step` by less than 1e-9 of a step is absorbed).
+///
+/// # Errors
+/// [`KinematicsError::InvalidParameter`] for a non-positive step.
+pub(crate) fn times_every(duration: f64, step: f64) -> Result<impl Iterator<Item = f64>> {
+    let step = ensure_positive("time step", step)?;
+    let intervals = (duration / step - 1e-9).ceil().max(1.0) as usize;
+    Ok((0..intervals)
+        .map(move |k| k as f64 * step)
+        .chain(std::iter::once(duration)))
 }
 
 /// `count` times equally spaced over `[0, duration]`.

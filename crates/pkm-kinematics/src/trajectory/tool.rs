@@ -2,7 +2,7 @@
 
 use nalgebra::Vector3;
 
-use super::sampling::{CartesianState, Trajectory, sample_times};
+use super::sampling::{CartesianState, Trajectory, sample_times, times_every};
 use crate::error::{Result, ensure_direction};
 
 /// Tool-tip state and tool direction `v` (unit vector, fig. 3.6-3.7) with its first and
@@ -47,6 +47,18 @@ pub trait ToolTrajectory: Send + Sync {
     /// `count < 2`.
     fn sample_tool(&self, count: usize) -> Result<Vec<ToolState>> {
         sample_times(self.duration(), count)?
+            .map(|t| self.tool_state_at(t))
+            .collect()
+    }
+
+    /// Tool states every `step` seconds from 0, plus the final state (as
+    /// [`Trajectory::sample_every`]).
+    ///
+    /// # Errors
+    /// [`KinematicsError::InvalidParameter`](crate::KinematicsError::InvalidParameter) for a
+    /// non-positive step.
+    fn sample_tool_every(&self, step: f64) -> Result<Vec<ToolState>> {
+        times_every(self.duration(), step)?
             .map(|t| self.tool_state_at(t))
             .collect()
     }

@@ -94,9 +94,10 @@ pub struct WristMotion {
 }
 
 impl WristMotion {
-    /// The angular velocity Jacobian of `body`: column `k` is its angular velocity (rad/s,
-    /// `R_1`) for a unit rate of actuator `k` and none of the other, so that `omega =
-    /// J (theta_1_dot, theta_2_dot)`. It depends on the posture only (the velocity model of
+    /// The angular velocity Jacobians of the four links, in the order of [`WristBody::ALL`]:
+    /// column `k` of each is the link's angular velocity (rad/s, `R_1`) for a unit rate of
+    /// actuator `k` and none of the other, so that `omega = J (theta_1_dot, theta_2_dot)`.
+    /// They depend on the posture only (the velocity model of
     /// [`SphericalWrist::motion_at_joints`] is linear in the rates): for a unit rate of
     /// actuator `j` the tool direction moves at the `v_dot` with `e_3 . v_dot = -g_1
     /// delta_1j`, `e_4 . v_dot = -g_2 delta_2j` and `v . v_dot = 0` (`g_k = (e_k x
@@ -106,7 +107,7 @@ impl WristMotion {
     /// # Errors
     /// [`KinematicsError::Singular`] (parallel) where `e_3`, `e_4` and `v` are coplanar: the
     /// direction's rate is then not determined by the actuated rates.
-    pub fn angular_jacobian(&self, body: WristBody) -> Result<SMatrix<f64, 3, 2>> {
+    pub fn angular_jacobians(&self) -> Result<[SMatrix<f64, 3, 2>; 4]> {
         let v = self.e[4];
         let mid = [self.e[2], self.e[3]];
         // the rows of the system are mid[0], mid[1], v: its inverse's columns are cross
@@ -119,26 +120,22 @@ impl WristMotion {
             });
         }
         let columns = [mid[1].cross(&v) / det, v.cross(&mid[0]) / det];
-        let mut jacobian = SMatrix::<f64, 3, 2>::zeros();
+        let mut jacobians = [SMatrix::<f64, 3, 2>::zeros(); 4];
         for (j, column) in columns.iter().enumerate() {
-            // the rate of actuator k in this column
-            let rate = |k: usize| if k == j { 1.0 } else { 0.0 };
             let v_dot = -column * self.e[j].cross(&mid[j]).dot(&v);
-            let omega = match body {
-                WristBody::ProximalI => self.e[0] * rate(0),
-                WristBody::ProximalII => self.e[1] * rate(1),
-                WristBody::Terminal | WristBody::Distal => {
-                    let k = usize::from(body == WristBody::Distal);
-                    let rate = rate(k);
-                    let lever = mid[k].cross(&v);
-                    let passive =
-                        (v_dot - self.e[k].cross(&v) * rate).dot(&lever) / lever.norm_squared();
-                    self.e[k] * rate + mid[k] * passive
-                }
-            };
-            jacobian.set_column(j, &omega);
+            // proximal j turns about e_j; the other proximal does not move
+            jacobians[j].set_column(j, &self.e[j]);
+            // terminal (chain 0) and distal (chain 1): actuated rate delta_kj plus the
+            // passive rate about e_{k+2}
+            for k in 0..2 {
+                let rate = if k == j { 1.0 } else { 0.0 };
+                let lever = mid[k].cross(&v);
+                let passive =
+                    (v_dot - self.e[k].cross(&v) * rate).dot(&lever) / lever.norm_squared();
+                jacobians[2 + k].set_column(j, &(self.e[k] * rate + mid[k] * passive));
+            }
         }
-        Ok(jacobian)
+        Ok(jacobians)
     }
 
     /// The rates of `body`.
