@@ -7,6 +7,7 @@
 )]
 
 pub mod algorithm;
+mod association;
 pub mod decision;
 pub mod error;
 pub mod indicators;

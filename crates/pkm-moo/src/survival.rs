@@ -3,6 +3,7 @@
 use rand::seq::SliceRandom;
 use rand_chacha::ChaCha8Rng;
 
+use crate::association::Directions;
 use crate::problem::Individual;
 use crate::sorting::{crowding_distance, non_dominated_sort, total_key};
 
@@ -276,77 +277,6 @@ fn solve(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
         x[r] = (b[r] - s) / a[r][r];
     }
     Some(x)
-}
-
-/// The reference directions laid out for [`Directions::closest`]: coordinate `j` of every
-/// direction in one row (so that the loops over directions vectorize), and each
-/// direction's squared norm.
-struct Directions {
-    /// `m` rows of `n` values: `rows[j * n + w]` is coordinate `j` of direction `w`.
-    rows: Vec<f64>,
-    /// `|w|^2` of each direction.
-    norm2: Vec<f64>,
-    /// Scratch: `t` of each direction for the point being associated.
-    t: Vec<f64>,
-    /// Scratch: the squared distance to each direction of that point.
-    d2: Vec<f64>,
-}
-
-impl Directions {
-    fn new(ref_dirs: &[Vec<f64>]) -> Self {
-        let (n, m) = (ref_dirs.len(), ref_dirs.first().map_or(0, Vec::len));
-        let mut rows = vec![0.0; n * m];
-        for (w, dir) in ref_dirs.iter().enumerate() {
-            for (j, &v) in dir.iter().enumerate() {
-                rows[j * n + w] = v;
-            }
-        }
-        let norm2 = ref_dirs
-            .iter()
-            .map(|w| w.iter().map(|x| x * x).sum())
-            .collect();
-        Self {
-            rows,
-            norm2,
-            t: vec![0.0; n],
-            d2: vec![0.0; n],
-        }
-    }
-
-    /// The direction closest to `p` and the distance to it (the first one on ties): the
-    /// perpendicular distance from `p` to the line along `w` is `|p - t w|` with
-    /// `t = p . w / |w|^2`, each sum taken over the coordinates in their order.
-    fn closest(&mut self, p: &[f64]) -> (usize, f64) {
-        let n = self.norm2.len();
-        let (t, d2) = (&mut self.t, &mut self.d2);
-        t.fill(0.0);
-        for (&pj, row) in p.iter().zip(self.rows.chunks_exact(n)) {
-            for (t, &w) in t.iter_mut().zip(row) {
-                *t += pj * w;
-            }
-        }
-        for (t, &ww) in t.iter_mut().zip(&self.norm2) {
-            *t /= ww;
-        }
-        d2.fill(0.0);
-        for (&pj, row) in p.iter().zip(self.rows.chunks_exact(n)) {
-            for ((d, &t), &w) in d2.iter_mut().zip(&*t).zip(row) {
-                let e = pj - t * w;
-                *d += e * e;
-            }
-        }
-        // the roots in a loop of their own (it vectorizes), the first minimum after
-        for d in d2.iter_mut() {
-            *d = d.sqrt();
-        }
-        let mut best = (0, f64::INFINITY);
-        for (w, &d) in d2.iter().enumerate() {
-            if d < best.1 {
-                best = (w, d);
-            }
-        }
-        best
-    }
 }
 
 /// NSGA-III survival (Deb and Jain 2014, Algorithms 1-4, as pymoo 0.6): fronts up to the
