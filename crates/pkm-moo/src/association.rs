@@ -1,45 +1,57 @@
 //! Association of a normalized point with its closest reference line (NSGA-III, Deb and Jain
 //! 2014, Algorithm 3; pymoo 0.6's `associate_to_niches`).
 
-/// The reference directions laid out for [`Directions::closest`]: coordinate `j` of every
-/// direction in one row (so that the loops over directions vectorize), each direction's
-/// squared norm and its reciprocal.
+/// Directions per block of [`Directions::blocks`] (the dot products of a block stay in
+/// registers while the coordinates are summed).
+const BLOCK: usize = 8;
+
+/// The reference directions laid out for [`Directions::closest`]: in blocks of [`BLOCK`]
+/// directions, coordinate `j` of the block's directions side by side (so that the loops over
+/// directions vectorize), each direction's squared norm and its reciprocal.
 pub(crate) struct Directions {
-    /// `m` rows of `n` values: `rows[j * n + w]` is coordinate `j` of direction `w`.
-    rows: Vec<f64>,
+    /// Blocks of `m` rows of `BLOCK` values: `blocks[(b * m + j) * BLOCK + k]` is coordinate
+    /// `j` of direction `b * BLOCK + k` (0 past the last direction).
+    blocks: Vec<f64>,
     /// `|w|^2` of each direction.
     norm2: Vec<f64>,
-    /// `1 / |w|^2` (rounded) of each direction, for the screening only.
+    /// `1 / |w|^2` (rounded) of each direction, for the screening only; 0 past the last
+    /// direction, up to a whole block.
     inv_norm2: Vec<f64>,
     /// Whether the screening may be used: every `|w|^2` and its reciprocal are normal,
     /// finite numbers (a tiny direction whose squared norm underflows is never screened).
     screen: bool,
-    /// Scratch: `p . w` of each direction for the point being associated.
+    /// Scratch: `p . w` of each direction for the point being associated (whole blocks).
     dot: Vec<f64>,
+    /// Scratch: the largest `(p . w)^2 / |w|^2` (rounded) of each block for that point.
+    block_max: Vec<f64>,
 }
 
 impl Directions {
     /// Lays out `ref_dirs` (`n` directions of one dimension `m`).
     pub(crate) fn new(ref_dirs: &[Vec<f64>]) -> Self {
         let (n, m) = (ref_dirs.len(), ref_dirs.first().map_or(0, Vec::len));
-        let mut rows = vec![0.0; n * m];
+        let padded = n.div_ceil(BLOCK) * BLOCK;
+        let mut blocks = vec![0.0; padded * m];
         for (w, dir) in ref_dirs.iter().enumerate() {
+            let (b, k) = (w / BLOCK, w % BLOCK);
             for (j, &v) in dir.iter().enumerate() {
-                rows[j * n + w] = v;
+                blocks[(b * m + j) * BLOCK + k] = v;
             }
         }
         let norm2: Vec<f64> = ref_dirs
             .iter()
             .map(|w| w.iter().map(|x| x * x).sum())
             .collect();
-        let inv_norm2: Vec<f64> = norm2.iter().map(|ww| 1.0 / ww).collect();
+        let mut inv_norm2: Vec<f64> = norm2.iter().map(|ww| 1.0 / ww).collect();
         let screen = norm2.iter().chain(&inv_norm2).all(|v| v.is_normal());
+        inv_norm2.resize(padded, 0.0);
         Self {
-            rows,
+            blocks,
             norm2,
             inv_norm2,
             screen,
-            dot: vec![0.0; n],
+            dot: vec![0.0; padded],
+            block_max: vec![0.0; padded / BLOCK],
         }
     }
 
@@ -58,36 +70,47 @@ impl Directions {
     /// largest one is therefore farther than the closest one, and is skipped. Non-finite
     /// values, or directions with a subnormal `|w|^2`, measure every direction.
     pub(crate) fn closest(&mut self, p: &[f64]) -> (usize, f64) {
-        let n = self.norm2.len();
-        let dot = &mut self.dot;
-        dot.fill(0.0);
-        for (&pj, row) in p.iter().zip(self.rows.chunks_exact(n)) {
-            for (d, &w) in dot.iter_mut().zip(row) {
-                *d += pj * w;
+        let m = p.len();
+        let blocks = self.blocks.chunks_exact(m * BLOCK);
+        let out = self.dot.chunks_exact_mut(BLOCK);
+        let inv = self.inv_norm2.chunks_exact(BLOCK);
+        for (((block, dot), inv), block_max) in blocks.zip(out).zip(inv).zip(&mut self.block_max) {
+            let mut acc = [0.0; BLOCK];
+            for (&pj, row) in p.iter().zip(block.chunks_exact(BLOCK)) {
+                for (a, &w) in acc.iter_mut().zip(row) {
+                    *a += pj * w;
+                }
             }
+            dot.copy_from_slice(&acc);
+            let mut proj = [0.0; BLOCK];
+            for ((s, &d), &inv) in proj.iter_mut().zip(&acc).zip(inv) {
+                *s = d * d * inv;
+            }
+            *block_max = proj.into_iter().fold(f64::NEG_INFINITY, f64::max);
         }
+        let largest = self
+            .block_max
+            .iter()
+            .copied()
+            .fold(f64::NEG_INFINITY, f64::max);
         let pp: f64 = p.iter().map(|x| x * x).sum();
-        let projection = |w: usize| self.dot[w] * self.dot[w] * self.inv_norm2[w];
-        // the largest projection, in four lanes (one running maximum would serialize)
-        let mut lanes = [f64::NEG_INFINITY; 4];
-        for (k, &inv) in self.inv_norm2.iter().enumerate() {
-            let s = self.dot[k] * self.dot[k] * inv;
-            let lane = &mut lanes[k % 4];
-            *lane = if s > *lane { s } else { *lane };
-        }
-        let largest = lanes.into_iter().fold(f64::NEG_INFINITY, f64::max);
-        let m = p.len() as f64;
-        let margin = 8.0 * (m + 2.0) * (m + 2.0) * f64::EPSILON / 2.0 * pp + f64::MIN_POSITIVE;
+        let mf = m as f64;
+        let margin = 8.0 * (mf + 2.0) * (mf + 2.0) * f64::EPSILON / 2.0 * pp + f64::MIN_POSITIVE;
         let threshold = largest - margin;
         let screened = self.screen && pp.is_finite() && largest.is_finite();
+        let n = self.norm2.len();
         let mut best = (0, f64::INFINITY);
-        for w in 0..n {
-            if screened && projection(w) < threshold {
+        for (b, &block_max) in self.block_max.iter().enumerate() {
+            // a block is skipped only if its largest projection is below the threshold
+            // (the screening is off if a projection is not finite)
+            if screened && block_max < threshold {
                 continue;
             }
-            let d = self.distance(p, w);
-            if d < best.1 {
-                best = (w, d);
+            for w in b * BLOCK..n.min((b + 1) * BLOCK) {
+                let d = self.distance(p, w);
+                if d < best.1 {
+                    best = (w, d);
+                }
             }
         }
         best
@@ -95,11 +118,13 @@ impl Directions {
 
     /// `|p - t w|` for direction `w`, with `t = (p . w) / |w|^2` from the scratch dot product.
     fn distance(&self, p: &[f64], w: usize) -> f64 {
-        let n = self.norm2.len();
+        let m = p.len();
+        let (b, k) = (w / BLOCK, w % BLOCK);
         let t = self.dot[w] / self.norm2[w];
+        let rows = self.blocks[b * m * BLOCK..(b + 1) * m * BLOCK].chunks_exact(BLOCK);
         let mut d2 = 0.0;
-        for (&pj, row) in p.iter().zip(self.rows.chunks_exact(n)) {
-            let e = pj - t * row[w];
+        for (&pj, row) in p.iter().zip(rows) {
+            let e = pj - t * row[k];
             d2 += e * e;
         }
         d2.sqrt()

@@ -277,7 +277,12 @@ impl<const M: usize> Default for DomTrees<M> {
 /// `a <= b` in objectives `2..=M`.
 #[inline]
 fn weakly_below<const M: usize>(a: &[f64; M], b: &[f64; M]) -> bool {
-    a[1..].iter().zip(&b[1..]).all(|(x, y)| x <= y)
+    // without early exit: the comparisons are unpredictable, a branch per objective costs
+    // more than the comparisons
+    a[1..]
+        .iter()
+        .zip(&b[1..])
+        .fold(true, |all, (x, y)| all & (x <= y))
 }
 
 impl<const M: usize> DomTrees<M> {
