@@ -44,9 +44,10 @@ pub fn dominates(a: &[f64], b: &[f64]) -> bool {
     strictly
 }
 
+/// Lexicographic order with `-0.0` and `0.0` equal (as `<=` takes them in [`dominates`]).
 fn lexicographic(a: &[f64], b: &[f64]) -> Ordering {
     for (x, y) in a.iter().zip(b) {
-        match x.total_cmp(y) {
+        match ordered_key(*x).cmp(&ordered_key(*y)) {
             Ordering::Equal => {}
             o => return o,
         }
@@ -101,11 +102,12 @@ fn array<const M: usize>(p: &[f64]) -> [f64; M] {
     a
 }
 
-/// Indices of `points` in lexicographic order ([`f64::total_cmp`] in each objective), equal
+/// Indices of `points` in lexicographic order ([`f64::total_cmp`] in each objective, with
+/// `-0.0` taken as `0.0`, so that a point comes after every point that dominates it), equal
 /// points in index order: a sort on the first two objectives (keys and indices), then, with
 /// more objectives, a stable lexicographic sort of each run of ties.
 fn lexicographic_order<T: AsRef<[f64]>>(points: &[T]) -> Vec<usize> {
-    let value = |i: usize, j: usize| points[i].as_ref().get(j).copied().unwrap_or(0.0);
+    let value = |i: usize, j: usize| points[i].as_ref().get(j).copied().unwrap_or(0.0) + 0.0;
     let mut keyed: Vec<(u128, usize)> = (0..points.len())
         .map(|i| (pair_key(value(i, 0), value(i, 1)), i))
         .collect();
@@ -495,6 +497,19 @@ mod tests {
                 })
                 .collect();
             proptest::prop_assert_eq!(ranks(&pts), naive_ranks(&pts));
+        }
+    }
+
+    #[test]
+    fn negative_zero_is_zero() {
+        // (0, 1, ..., 1) dominates (-0, 2, ..., 2); with -0 ordered before 0, the dominated
+        // point was visited first and both were put in the first front
+        for m in 2..10 {
+            let p: Vec<f64> = std::iter::once(-0.0).chain(vec![2.0; m - 1]).collect();
+            let q: Vec<f64> = std::iter::once(0.0).chain(vec![1.0; m - 1]).collect();
+            let pts = [p, q];
+            assert_eq!(ranks(&pts), vec![1, 0], "{m} objectives");
+            assert_eq!(ranks(&pts), naive_ranks(&pts));
         }
     }
 
