@@ -4,14 +4,16 @@
 //! * `chain_prr3/ik_j_kappa` vs `chain_prr3/hand_ik_j_kappa`: IK + `J` + `1/kappa` of the
 //!   normalized Jacobian of the chain 3-PRR and of `Prr3` (target: within 3x);
 //! * `chain_gough_stewart/ik_j`: one IK + Jacobian of the 6-UPS (target: under 2 us);
-//! * `chain_fk/*`: forward kinematics with every assembly mode found, per mechanism.
+//! * `chain_fk/*`: forward kinematics with every assembly mode found, per mechanism, and
+//!   `chain_fk/wrist_hand`, the hand-written `SphericalWrist`'s closed form, for the wrist's.
 //!
 //! Run with `cargo bench -p pkm-kinematics --features serde --bench chain` on an idle machine.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use pkm_kinematics::na::Vector3;
 use pkm_kinematics::{
-    ChainMechanism, ChainModel, Mechanism, Prr3, Vector, WorkingMode, inverse_condition_number,
+    ChainMechanism, ChainModel, Mechanism, Prr3, SphericalWrist, Vector, WorkingMode,
+    inverse_condition_number,
 };
 use std::hint::black_box;
 
@@ -103,6 +105,17 @@ fn forward(c: &mut Criterion) {
     fk!("linear_delta", 3, 0);
     fk!("upu3", 3, 7);
     fk!("gough_stewart", 6, 63);
+    fk!("wrist", 2, 1);
+    // the hand-written wrist's closed form (two cones) at the same joints: mode 1 of the
+    // description is the hand model's mode 0
+    let hand = SphericalWrist::orthoglide();
+    let home = Vector::<2>::new(-std::f64::consts::FRAC_PI_2, 0.0);
+    let q = hand
+        .inverse_kinematics(&home, WorkingMode(0))
+        .expect("home reached");
+    group.bench_function("wrist_hand", |b| {
+        b.iter(|| black_box(hand.forward_kinematics(black_box(&q))))
+    });
     group.finish();
 }
 

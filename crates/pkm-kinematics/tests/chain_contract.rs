@@ -219,8 +219,13 @@ fn same_paths<const N: usize>(
     Ok(())
 }
 
+/// The checks of one description: `$closed_forms` says whether every leg has a closed-form
+/// sub-solver (then checked against the generic path) or none has.
 macro_rules! description_checks {
     ($name:ident, $file:literal, $n:literal, $spread:expr, $min_modes:expr) => {
+        description_checks!($name, $file, $n, $spread, $min_modes, true);
+    };
+    ($name:ident, $file:literal, $n:literal, $spread:expr, $min_modes:expr, $closed_forms:literal) => {
         mod $name {
             use super::*;
 
@@ -246,8 +251,13 @@ macro_rules! description_checks {
                 #[test]
                 fn generic_path_agrees(u in proptest::collection::vec(-1.0..1.0f64, $n)) {
                     let robot = ChainMechanism::<$n>::new(model($file)).unwrap();
+                    let closed = robot.model().legs().iter().map(|l| l.has_closed_form());
+                    if !$closed_forms {
+                        prop_assert!(closed.into_iter().all(|c| !c), "a leg has a closed form");
+                        return Ok(());
+                    }
                     let generic = ChainMechanism::<$n>::new(model($file).without_closed_forms()).unwrap();
-                    prop_assert!(robot.model().legs().iter().all(|l| l.has_closed_form()));
+                    prop_assert!(closed.into_iter().all(|c| c));
                     let x = pose(&robot, &u, $spread);
                     same_paths(&robot, &generic, &x)?;
                 }
@@ -264,6 +274,8 @@ description_checks!(delta, "delta", 3, 0.2, 8);
 description_checks!(linear_delta, "linear_delta", 3, 0.2, 8);
 description_checks!(gough_stewart, "gough_stewart", 6, 0.1, 1);
 description_checks!(upu3, "upu3", 3, 0.2, 1);
+// the wrist's legs (spherical RRR chains) are solved by the generic numeric path
+description_checks!(wrist, "wrist", 2, 1.0, 4, false);
 
 /// The model of `file` with the named parameters set.
 fn with(file: &str, values: &[(&str, f64)]) -> ChainModel {
@@ -294,11 +306,26 @@ proptest! {
         let reached = check(&gs, &x, false)?;
         prop_assert!(reached >= 1, "no mode of the Gough-Stewart reaches {x}");
     }
+
+    /// The wrist over its arcs (rad), at poses within 0.4 rad of home (modes near a
+    /// singularity are skipped by `check`).
+    #[test]
+    fn wrist_contract_over_arcs(
+        alpha in proptest::collection::vec(1.3..1.8f64, 5),
+        u in proptest::collection::vec(-1.0..1.0f64, 2),
+    ) {
+        let names = ["alpha_0", "alpha_1", "alpha_2", "alpha_3", "alpha_4"];
+        let values: Vec<(&str, f64)> = names.into_iter().zip(alpha).collect();
+        let wrist = ChainMechanism::<2>::new(with("wrist", &values)).unwrap();
+        let x = pose(&wrist, &u, 0.4);
+        let reached = check(&wrist, &x, true)?;
+        prop_assert!(reached >= 1, "no mode of the wrist reaches {x}");
+    }
 }
 
 /// The descriptions checked above: every file of `examples/mechanisms/` (a new file without
 /// its `description_checks!` line fails here).
-const CHECKED: [&str; 8] = [
+const CHECKED: [&str; 9] = [
     "delta",
     "gough_stewart",
     "linear_delta",
@@ -307,6 +334,7 @@ const CHECKED: [&str; 8] = [
     "rpr3",
     "rrr3",
     "upu3",
+    "wrist",
 ];
 
 #[test]

@@ -221,6 +221,14 @@ pub enum OperationalSpace {
     /// `x = (pan, tilt)` (rad): platform origin fixed at the base origin, orientation
     /// `Rz(pan) Ry(-tilt)`, so that the platform `x` axis points along
     /// `(cos pan cos tilt, sin pan cos tilt, sin tilt)` (the tool direction of eq. 3.7).
+    ///
+    /// The coordinates name a direction, and the frame fixes a spin about it: legs attached
+    /// to the platform frame must close on that spin too, unless their last joint is a
+    /// revolute about the pointing axis (the platform `x` axis), which leaves the spin free,
+    /// as the wrist's legs do (`examples/mechanisms/wrist.toml`). Then `(pan, tilt)` and
+    /// `(pan + pi, pi - tilt)`, the same direction with the frame turned by `pi` about it,
+    /// are one configuration, and the forward kinematics returns it with `tilt` in
+    /// `[-pi/2, pi/2]`. The coordinates are singular on the poles `tilt = +-pi/2`.
     Pointing,
     /// `x = (x, y, z, roll, pitch, yaw)` (m, rad): platform origin at `(x, y, z)`, orientation
     /// `Rz(yaw) Ry(pitch) Rx(roll)` (Z-Y-X Tait-Bryan angles, about the base axes: roll first).

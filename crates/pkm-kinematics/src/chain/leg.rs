@@ -375,8 +375,8 @@ impl Leg {
     }
 
     /// The deterministic starts of the leg solver: all coordinates 0, then each angular
-    /// coordinate in turn at `pi/2`, `-pi/2` and `pi`.
-    fn starts(&self) -> impl Iterator<Item = LegCoordinates> + '_ {
+    /// coordinate but `fixed` in turn at `pi/2`, `-pi/2` and `pi`.
+    fn starts(&self, fixed: Option<usize>) -> impl Iterator<Item = LegCoordinates> + '_ {
         let zero = self.coordinates_from(&[]);
         let offsets = [
             std::f64::consts::FRAC_PI_2,
@@ -385,7 +385,7 @@ impl Leg {
         ];
         std::iter::once(zero).chain(
             (0..self.coordinates.len())
-                .filter(|&k| self.coordinates[k].motion.is_angular())
+                .filter(move |&k| Some(k) != fixed && self.coordinates[k].motion.is_angular())
                 .flat_map(move |k| {
                     offsets.into_iter().map(move |o| {
                         let mut s = zero;
@@ -411,7 +411,7 @@ impl Leg {
     ) -> Result<LegCoordinates, f64> {
         let free = [true; MAX];
         let mut best = f64::INFINITY;
-        for mut q in self.starts() {
+        for mut q in self.starts(None) {
             let residual = self.solve(target, &mut q, &free, l);
             if residual <= 1e-10 {
                 best = 0.0;
@@ -432,7 +432,7 @@ impl Leg {
         let mut free = [true; MAX];
         free[self.actuated] = false;
         let mut best: Option<(f64, LegCoordinates)> = None;
-        for mut q in self.starts().take(PASSIVE_STARTS) {
+        for mut q in self.starts(Some(self.actuated)).take(PASSIVE_STARTS) {
             q.values[self.actuated] = actuated;
             let residual = self.solve(target, &mut q, &free, l);
             if residual <= 1e-10 {
@@ -453,9 +453,16 @@ impl Leg {
     /// no work on any platform twist nor on the actuator (the leg's constraint wrenches), in
     /// the metric of `(m / l; f)`. It is normalized to a unit force (to a unit couple if it
     /// has no force) and oriented from the origin of the leg's first passive joint towards
-    /// the leg's end (for a couple: `b > 0`). For a leg of two points at a fixed distance, it
-    /// is the unit force along that line, so that `A` and `B` are those of a closure
-    /// `|C - E| - L`.
+    /// the leg's end. For a leg of two points at a fixed distance, it is the unit force along
+    /// that line, so that `A` and `B` are those of a closure `|C - E| - L`.
+    ///
+    /// A couple (the passive joints are rotations about at most two directions, as in a
+    /// spherical leg whose axes all meet at one point) is oriented along `a x c`, with `a` the
+    /// axis of the leg's first passive revolute coordinate and `c` that of its last one not
+    /// parallel to `a` (axes as described, in the base frame): it turns the leg's end away
+    /// from `a`, so that `A` and `B` are those of the closure `angle(a, c) - const` of a
+    /// spherical arc from `a` to `c`, the rotational counterpart of `|C - E| - L`. Only when
+    /// the passive rotations have a single direction is the couple oriented by `b > 0`.
     pub(crate) fn actuation(
         &self,
         q: &LegCoordinates,
@@ -530,7 +537,11 @@ impl Leg {
             };
             sign / force
         } else {
-            pair(&actuated, &m, &f).signum() / m.norm()
+            let sign = match self.arc_normal(&pre) {
+                Some(normal) if m.dot(&normal) != 0.0 => m.dot(&normal).signum(),
+                _ => pair(&actuated, &m, &f).signum(),
+            };
+            sign / m.norm()
         };
         m *= scale;
         f *= scale;
@@ -541,6 +552,23 @@ impl Leg {
         out.moment = m;
         out.force = f;
         out
+    }
+
+    /// `a x c` for the axes `a` of the first passive revolute coordinate and `c` of the last
+    /// one not parallel to it, in the base frame (`pre`: the joint frames); none when the
+    /// passive rotations have fewer than two directions.
+    fn arc_normal(&self, pre: &[Isometry3<f64>; MAX]) -> Option<Vector3<f64>> {
+        let axis = |k: usize| match self.coordinates[k].motion {
+            Motion::Revolute(axis) if k != self.actuated => Some(pre[k].rotation * axis),
+            _ => None,
+        };
+        let n = self.coordinates.len();
+        let first = (0..n).find_map(axis)?;
+        (0..n)
+            .rev()
+            .filter_map(axis)
+            .map(|c| first.cross(&c))
+            .find(|normal| normal.norm() > 1e-9)
     }
 
     /// Least-squares rates of the coordinates at `q` for which the leg's end moves with the
@@ -662,7 +690,7 @@ impl Leg {
     /// Coordinates that close the leg on `target`, from the first start that converges.
     pub(crate) fn close(&self, target: &Isometry3<f64>, l: f64) -> Option<LegCoordinates> {
         let free = [true; MAX];
-        self.starts()
+        self.starts(None)
             .map(|mut q| (self.solve(target, &mut q, &free, l), q))
             .find(|(residual, _)| *residual <= 1e-10)
             .map(|(_, q)| q)

@@ -1,8 +1,10 @@
 //! [`ChainMechanism`]: the [`Mechanism`] of any valid description.
 
+use std::f64::consts::{FRAC_PI_2, PI};
+
 use nalgebra::{Isometry3, Vector3};
 
-use super::description::MechanismDescription;
+use super::description::{MechanismDescription, OperationalSpace};
 use super::leg::{LegCoordinates, PlatformMotion, wrap};
 use super::model::ChainModel;
 use super::planar;
@@ -28,7 +30,11 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   to the leg's passive twists, normalized to a unit force and oriented from the leg's first
 ///   passive joint towards its end (see [`Leg`](super::Leg)): for the common legs whose end
 ///   stays at a fixed distance from a point of the actuated sub-chain (PRR, RPR, RRR, UPS,
-///   RUS, PUS, legs with parallelograms) it is the unit force along that line.
+///   RUS, PUS, legs with parallelograms) it is the unit force along that line. A leg whose
+///   passive joints turn about two directions only (a spherical leg, all axes through one
+///   point, as the wrist's) transmits a unit couple instead, oriented along `a x c` for its
+///   first and last passive axes `a`, `c`: the wrist's row `k` is `(e_{k+3} x v) / sin
+///   alpha_{k+3}` paired with the platform twists.
 /// * Loop closure `f_i = w_i . e_i`, with `e_i = (dtheta; dp)` the closure error of the leg
 ///   when its passive joints are solved (least squares, actuator fixed at `q_i`): `f`
 ///   vanishes on the assembled configurations and `df/dx = A`, `df/dq = -B` there, since
@@ -40,7 +46,12 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   a fixed sequence of starts (deterministic, documented in [`Leg`](super::Leg)).
 ///   The shipped reference descriptions keep the hand models' numbering: the 3-PRR's and
 ///   the Orthoglide's working modes are the same indices as `Prr3`'s and `Orthoglide`'s; the
-///   tutorial's 3-RPR (one mode, positive leg lengths) is the description's mode 7.
+///   tutorial's 3-RPR (one mode, positive leg lengths) is the description's mode 7. The
+///   wrist's (`examples/mechanisms/wrist.toml`) mode `k` is
+///   [`SphericalWrist`](crate::SphericalWrist)'s mode `k ^ 1`: bit `i` of both is the sign
+///   of `(e_{i+1} x e_{i+3}) . v`, but the hand model's bit 0 is 0 where that sign is positive
+///   (the branch Table 3.5 calls feasible) and its bit 1 where it is negative, so the home
+///   configuration of Table 3.3 is the hand model's mode 0 and the description's mode 1.
 /// * Inverse kinematics: legs recognized as distance or telescopic legs (see
 ///   [`Leg::has_closed_form`](super::Leg::has_closed_form)) in closed form; the others by
 ///   damped Gauss-Newton on the closure from a fixed sequence of starts (all coordinates 0,
@@ -58,7 +69,14 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   [`ChainModel::search_radius`] around home (angles: a full turn), de-duplicated. Every
 ///   returned pose is refined by Newton's method and assembled (residual checked); that the
 ///   multistart finds every assembly mode is *not* proven (it can miss modes, particularly
-///   near singularities).
+///   near singularities). In a pointing space, `(pan, tilt)` and `(pan + pi, pi - tilt)` are
+///   the same direction; when the legs leave the platform's spin about it free (the
+///   mechanism is assembled at both), one pose is returned, with `tilt` in `[-pi/2, pi/2]`
+///   as [`pan_tilt`](crate::mechanisms::wrist::pan_tilt) gives it. For the wrist the
+///   multistart is checked against the closed form of
+///   [`SphericalWrist`](crate::SphericalWrist) (the two cones, at most two modes): at random
+///   poses away from singularities it finds exactly the hand model's modes, which is
+///   evidence, not a proof.
 ///
 /// # Example
 /// See [`crate::chain`].
@@ -289,6 +307,25 @@ impl<const N: usize> ChainMechanism<N> {
             }
         })
     }
+
+    /// For a pointing space, the assembled pose `x` (wrapped) with `|tilt| > pi/2` as
+    /// `(pan + pi, pi - tilt)`, the same direction with the platform turned by `pi` about
+    /// it, when the mechanism is assembled there too at `q` (its legs leave that spin free);
+    /// otherwise `x`.
+    fn canonical(&self, x: &Vector<N>, q: &Vector<N>) -> Vector<N> {
+        if self.model.space() != OperationalSpace::Pointing || x[1].abs() <= FRAC_PI_2 {
+            return *x;
+        }
+        let mut twin = *x;
+        twin[0] = wrap(x[0] + PI);
+        twin[1] = wrap(PI - x[1]);
+        let l = self.model.characteristic_length();
+        if self.loop_closure(&twin, q).norm() <= 1e-9 * l {
+            twin
+        } else {
+            *x
+        }
+    }
 }
 
 /// The platform at one pose: each leg's attachment frame, the platform origin, and for each
@@ -397,7 +434,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
             if self.loop_closure(&x, q).norm() > 1e-9 * l {
                 continue;
             }
-            let x = self.wrapped(&x);
+            let x = self.canonical(&self.wrapped(&x), q);
             let duplicate = poses.iter().any(|p| {
                 (0..N).all(|j| {
                     let d = if self.model.space().is_angular(j) {

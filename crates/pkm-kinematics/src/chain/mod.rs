@@ -18,6 +18,26 @@
 //!
 //! [`Mechanism`]: crate::Mechanism
 //!
+//! # Reference descriptions
+//! `examples/mechanisms/` describes the hand-written models too, and the tests
+//! (`tests/chain_reference.rs`, the facade's `tests/chain_tutorial.rs`) check that each
+//! description equals its model at random poses, to 1e-9 relative: IK in every working mode
+//! (angles modulo `2 pi`), `A` and `B` (up to a scale per row), `J`, `1/kappa` of the
+//! normalized Jacobian, and the assembly modes of the forward kinematics:
+//! * `prr3.toml`: [`Prr3`](crate::Prr3), same working modes;
+//! * `orthoglide.toml`: [`Orthoglide`](crate::Orthoglide) 3-axis with its parallelograms, same
+//!   working modes (and its passive joints are those of Annex B);
+//! * `wrist.toml`: the [`SphericalWrist`](crate::SphericalWrist) of the Orthoglide 5-axis
+//!   (pointing space; two legs `R - R - R` whose joint axes meet at the wrist centre, the last
+//!   one the pointing axis; the arcs `alpha_0..alpha_4` are parameters, and other arcs are
+//!   checked too): mode `k` is the hand model's `k ^ 1`, and its passive joints are those of
+//!   Annex A;
+//! * `rpr3.toml`: the tutorial's 3-RPR, its single working mode being mode 7.
+//!
+//! The forward kinematics of the 3-PRR and the 3-RPR description is complete (a sextic); that
+//! of the Orthoglide and the wrist a multistart that finds the hand models' modes at the tested
+//! poses without a proof (see [`ChainMechanism`]).
+//!
 //! # Example
 //! The 3-PRR of thesis sec. 2.3 (design I of Table 2.4), as `examples/mechanisms/prr3.toml`
 //! describes it:
