@@ -50,6 +50,9 @@ pub fn coordinate_names(space: OperationalSpace) -> &'static [&'static str] {
     }
 }
 
+/// Two values of `1/kappa` closer than this are a tie in the choice of the working mode.
+const TIE: f64 = 1e-9;
+
 /// One reachable pose: the actuated joints and the kinetostatic indices there.
 #[derive(Clone, Copy, Debug)]
 pub struct Point<const N: usize> {
@@ -168,7 +171,8 @@ pub struct Analysis<const N: usize> {
 }
 
 /// The working mode: the one set, or the one with the best `1/kappa` at home among those
-/// that reach home within the limits (the lowest index on a tie).
+/// that reach home within the limits (the lowest index on a tie, within [`TIE`]: modes that
+/// are equally conditioned, as the wrist's four at its isotropic home, differ by rounding).
 fn working_mode<const N: usize>(
     m: &ChainMechanism<N>,
     home: &Vector<N>,
@@ -189,7 +193,7 @@ fn working_mode<const N: usize>(
         .fold(
             None,
             |best: Option<(WorkingMode, Point<N>)>, (k, p)| match best {
-                Some((_, b)) if b.inverse_condition >= p.inverse_condition => best,
+                Some((_, b)) if b.inverse_condition >= p.inverse_condition - TIE => best,
                 _ => Some((k, p)),
             },
         )

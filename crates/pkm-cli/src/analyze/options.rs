@@ -26,7 +26,7 @@ pub const MAX_REGULAR_POSES: usize = 2_000_000;
 #[serde(deny_unknown_fields)]
 pub struct AnalyzeConfig {
     /// Working mode of the analysis (default: the mode with the best `1/kappa` at home
-    /// among those that reach home within the joint limits).
+    /// among those that reach home within the joint limits, the lowest index on a tie).
     pub working_mode: Option<i64>,
     /// The reachable-workspace grid.
     #[serde(default)]

@@ -16,6 +16,20 @@ use crate::error::Result;
 /// Figure size (px).
 const FIGURE: (f64, f64) = (640.0, 520.0);
 
+/// The characteristic length of the normalized Jacobian (eq. 2.31), or that it is not used
+/// because every coordinate is an angle (a pointing mechanism with revolute actuators).
+fn characteristic_length<const N: usize>(m: &ChainMechanism<N>) -> String {
+    let mut kinds = m.operational_kinds().into_iter().chain(m.joint_kinds());
+    if kinds.all(|k| k == CoordinateKind::Angular) {
+        "no characteristic length (every coordinate is an angle)".to_owned()
+    } else {
+        format!(
+            "characteristic length {:.4} m",
+            m.model().characteristic_length()
+        )
+    }
+}
+
 /// Names and units of the operational coordinates of a mechanism.
 struct Coordinates {
     names: &'static [&'static str],
@@ -150,15 +164,14 @@ pub fn report<const N: usize>(
     let _ = writeln!(
         md,
         "# Analysis of {} ({file})\n\n\
-         {:?} operational space ({N} coordinates: {}), {} legs, characteristic length \
-         {:.4} m. Everything below is in working mode {}{} (bit `i` is the sign of `B_ii`).\n\n\
+         {:?} operational space ({N} coordinates: {}), {} legs, {}. Everything below is in working mode {}{} (bit `i` is the sign of `B_ii`).\n\n\
          Home: {}; actuated joints {}; `1/kappa` = {:.4}; singularity distances: parallel \
          {:.4}, serial {:.4}.\n",
         model.description().name,
         model.space(),
         c.names.join(", "),
         model.legs().len(),
-        model.characteristic_length(),
+        characteristic_length(m),
         a.mode.0,
         if a.mode_chosen {
             ", the best-conditioned at home among the modes that reach it within the joint limits"
