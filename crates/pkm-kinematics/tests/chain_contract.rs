@@ -219,13 +219,8 @@ fn same_paths<const N: usize>(
     Ok(())
 }
 
-/// The checks of one description: `$closed_forms` says whether every leg has a closed-form
-/// sub-solver (then checked against the generic path) or none has.
 macro_rules! description_checks {
     ($name:ident, $file:literal, $n:literal, $spread:expr, $min_modes:expr) => {
-        description_checks!($name, $file, $n, $spread, $min_modes, true);
-    };
-    ($name:ident, $file:literal, $n:literal, $spread:expr, $min_modes:expr, $closed_forms:literal) => {
         mod $name {
             use super::*;
 
@@ -251,13 +246,8 @@ macro_rules! description_checks {
                 #[test]
                 fn generic_path_agrees(u in proptest::collection::vec(-1.0..1.0f64, $n)) {
                     let robot = ChainMechanism::<$n>::new(model($file)).unwrap();
-                    let closed = robot.model().legs().iter().map(|l| l.has_closed_form());
-                    if !$closed_forms {
-                        prop_assert!(closed.into_iter().all(|c| !c), "a leg has a closed form");
-                        return Ok(());
-                    }
                     let generic = ChainMechanism::<$n>::new(model($file).without_closed_forms()).unwrap();
-                    prop_assert!(closed.into_iter().all(|c| c));
+                    prop_assert!(robot.model().legs().iter().all(|l| l.has_closed_form()));
                     let x = pose(&robot, &u, $spread);
                     same_paths(&robot, &generic, &x)?;
                 }
@@ -274,8 +264,7 @@ description_checks!(delta, "delta", 3, 0.2, 8);
 description_checks!(linear_delta, "linear_delta", 3, 0.2, 8);
 description_checks!(gough_stewart, "gough_stewart", 6, 0.1, 1);
 description_checks!(upu3, "upu3", 3, 0.2, 1);
-// the wrist's legs (spherical RRR chains) are solved by the generic numeric path
-description_checks!(wrist, "wrist", 2, 1.0, 4, false);
+description_checks!(wrist, "wrist", 2, 1.0, 4);
 
 /// The model of `file` with the named parameters set.
 fn with(file: &str, values: &[(&str, f64)]) -> ChainModel {

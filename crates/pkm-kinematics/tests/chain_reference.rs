@@ -259,11 +259,17 @@ fn wrist_agrees(
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(pkm_kinematics::validation::property_cases(16)))]
 
-    /// The Orthoglide wrist (Table 3.3, right angles) within 1.2 rad of home in pan and tilt.
+    /// The Orthoglide wrist (Table 3.3, right angles) within 1.2 rad of home in pan and tilt,
+    /// through the arc legs' closed forms and through the generic numeric path (couples
+    /// oriented by the legs' axes, multistart forward kinematics).
     #[test]
     fn wrist_description_is_the_hand_model(u in proptest::collection::vec(-1.0..1.0f64, 2)) {
         let (hand, chain) = wrists([std::f64::consts::FRAC_PI_2; 5]);
-        wrist_agrees(&hand, &chain, &wrist_pose(&u, 1.2))?;
+        prop_assert!(chain.model().legs().iter().all(|l| l.has_closed_form()));
+        let x = wrist_pose(&u, 1.2);
+        wrist_agrees(&hand, &chain, &x)?;
+        let generic = ChainMechanism::new(chain.model().clone().without_closed_forms()).unwrap();
+        wrist_agrees(&hand, &generic, &x)?;
     }
 
     /// Wrists of other arcs, set through the description's parameters.

@@ -199,7 +199,9 @@ impl Leg {
 
     /// Whether the inverse kinematics, loop closure and actuation of the leg are in closed
     /// form (a leg whose end stays at a fixed distance from a point moved by the actuator
-    /// alone, or at the actuated length from a fixed point).
+    /// alone, or at the actuated length from a fixed point; in a pointing space, a spherical
+    /// leg whose pointing axis stays at a fixed angle from an axis turned by the actuator
+    /// alone, as the wrist's).
     #[must_use]
     pub fn has_closed_form(&self) -> bool {
         self.shortcut.is_some()

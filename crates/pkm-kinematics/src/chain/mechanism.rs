@@ -4,6 +4,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Isometry3, Vector3};
 
+use super::arc;
 use super::description::{MechanismDescription, OperationalSpace};
 use super::leg::{LegCoordinates, PlatformMotion, wrap};
 use super::model::ChainModel;
@@ -52,8 +53,9 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   of `(e_{i+1} x e_{i+3}) . v`, but the hand model's bit 0 is 0 where that sign is positive
 ///   (the branch Table 3.5 calls feasible) and its bit 1 where it is negative, so the home
 ///   configuration of Table 3.3 is the hand model's mode 0 and the description's mode 1.
-/// * Inverse kinematics: legs recognized as distance or telescopic legs (see
-///   [`Leg::has_closed_form`](super::Leg::has_closed_form)) in closed form; the others by
+/// * Inverse kinematics: legs recognized as distance, telescopic or (in a pointing space)
+///   spherical-arc legs (see [`Leg::has_closed_form`](super::Leg::has_closed_form)) in
+///   closed form; the others by
 ///   damped Gauss-Newton on the closure from a fixed sequence of starts (all coordinates 0,
 ///   then each angle at `pi/2`, `-pi/2`, `pi`) until a solution of the requested sign
 ///   converges (residual below 1e-10). Passive coordinates are solved the same way with the
@@ -64,7 +66,11 @@ const FK_STARTS_PER_DOF: usize = 32;
 /// * Forward kinematics: for a planar mechanism whose three legs have closed forms (3-PRR,
 ///   3-RPR, 3-RRR: with the actuators fixed, a 3-RPR loop), every real root of the loop's
 ///   sextic ([`Rpr3Loop`](crate::mechanisms::Rpr3Loop), which says what is guaranteed); for
-///   the others, Newton's method on `f` ([`Mechanism::forward_kinematics_near`])
+///   a pointing mechanism of two spherical-arc legs (the wrist: with the actuators fixed,
+///   the pointing axis lies on two cones), every direction where the cones meet, in closed
+///   form (at most two; none is missed, as for
+///   [`SphericalWrist`](crate::SphericalWrist)); for the others, Newton's method on `f`
+///   ([`Mechanism::forward_kinematics_near`])
 ///   from the home pose and from a Halton sequence of `32 N` starts in the box of half-width
 ///   [`ChainModel::search_radius`] around home (angles: a full turn), de-duplicated. Every
 ///   returned pose is refined by Newton's method and assembled (residual checked); that the
@@ -72,11 +78,8 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   near singularities). In a pointing space, `(pan, tilt)` and `(pan + pi, pi - tilt)` are
 ///   the same direction; when the legs leave the platform's spin about it free (the
 ///   mechanism is assembled at both), one pose is returned, with `tilt` in `[-pi/2, pi/2]`
-///   as [`pan_tilt`](crate::mechanisms::wrist::pan_tilt) gives it. For the wrist the
-///   multistart is checked against the closed form of
-///   [`SphericalWrist`](crate::SphericalWrist) (the two cones, at most two modes): at random
-///   poses away from singularities it finds exactly the hand model's modes, which is
-///   evidence, not a proof.
+///   as [`pan_tilt`](crate::mechanisms::wrist::pan_tilt) gives it (on the poles
+///   `tilt = +-pi/2`, where the pan angle is undefined, the cones' path returns pan 0).
 ///
 /// # Example
 /// See [`crate::chain`].
@@ -206,9 +209,7 @@ impl<const N: usize> ChainMechanism<N> {
         let positive = mode.0 >> i & 1 == 1;
         let unreachable = |deficit| KinematicsError::Unreachable { leg: i, deficit };
         match &leg.shortcut {
-            Some(s) => s
-                .inverse(&target.translation.vector, positive)
-                .map_err(unreachable),
+            Some(s) => s.inverse(target, positive).map_err(unreachable),
             None => {
                 let l = self.model.characteristic_length();
                 let twists = platform.twists(i);
@@ -348,6 +349,14 @@ impl<const N: usize> Platform<N> {
     }
 }
 
+/// The poses of a list of closed-form assembly modes.
+fn poses<const N: usize, P: std::ops::Index<usize, Output = f64>>(modes: &[P]) -> Vec<Vector<N>> {
+    modes
+        .iter()
+        .map(|m| Vector::<N>::from_fn(|j, _| m[j]))
+        .collect()
+}
+
 /// Component `k` of the Halton point `index` (radical inverse in the `k`-th prime base).
 fn halton(index: usize, k: usize) -> f64 {
     const PRIMES: [usize; 6] = [2, 3, 5, 7, 11, 13];
@@ -400,16 +409,13 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
             max_iterations: 30,
             tolerance: 1e-12 * l,
         };
-        // a planar mechanism of closed-form legs: every mode from the 3-RPR sextic (refined
-        // below like any start); otherwise the multistart
+        // a planar mechanism of closed-form legs: every mode from the 3-RPR sextic; a
+        // pointing one of two arc legs: from the two cones (both refined below like any
+        // start); otherwise the multistart
         let exact: Option<Vec<Vector<N>>> = planar::rpr3_loop(&self.model, q.as_slice())
             .and_then(|lp| lp.assembly_modes().ok())
-            .map(|modes| {
-                modes
-                    .iter()
-                    .map(|m| Vector::<N>::from_fn(|j, _| m[j]))
-                    .collect()
-            });
+            .map(|modes| poses(&modes))
+            .or_else(|| arc::assembly_modes(&self.model, q.as_slice()).map(|m| poses(&m)));
         let multistart = exact.is_none();
         let starts = (0..=FK_STARTS_PER_DOF * N)
             .take_while(|_| multistart)
@@ -459,7 +465,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
         Vector::<N>::from_fn(|i, _| {
             let leg = &self.model.legs()[i];
             if let Some(s) = &leg.shortcut {
-                return s.closure(&targets[i].translation.vector, q[i]);
+                return s.closure(&targets[i], q[i]);
             }
             let coords = leg.passive(&targets[i], q[i], l);
             let twists = platform.twists(i);
@@ -480,7 +486,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
         for (i, leg) in self.model.legs().iter().enumerate() {
             let twists = platform.twists(i);
             let (row, b_ii) = match &leg.shortcut {
-                Some(s) => s.actuation(&targets[i].translation.vector, q[i], &twists),
+                Some(s) => s.actuation(&targets[i], q[i], &twists),
                 None => {
                     let coords = leg.passive(&targets[i], q[i], l);
                     let act = leg.actuation(&coords, &twists, l);

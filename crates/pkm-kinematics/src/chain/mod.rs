@@ -34,9 +34,10 @@
 //!   Annex A;
 //! * `rpr3.toml`: the tutorial's 3-RPR, its single working mode being mode 7.
 //!
-//! The forward kinematics of the 3-PRR and the 3-RPR description is complete (a sextic); that
-//! of the Orthoglide and the wrist a multistart that finds the hand models' modes at the tested
-//! poses without a proof (see [`ChainMechanism`]).
+//! The forward kinematics of the 3-PRR and the 3-RPR descriptions is complete (a sextic), and
+//! so is the wrist's (two cones, in closed form, as the hand model's); the Orthoglide's is a
+//! multistart that finds the hand model's modes at the tested poses without a proof (see
+//! [`ChainMechanism`]).
 //!
 //! # Example
 //! The 3-PRR of thesis sec. 2.3 (design I of Table 2.4), as `examples/mechanisms/prr3.toml`
@@ -70,6 +71,7 @@
 //! # Ok::<(), pkm_kinematics::KinematicsError>(())
 //! ```
 
+mod arc;
 mod description;
 mod expr;
 mod leg;

@@ -7,7 +7,7 @@ use nalgebra::Vector2;
 
 use super::description::OperationalSpace;
 use super::model::ChainModel;
-use super::shortcut::{Carrier, Shortcut};
+use super::shortcut::{Carrier, PointLeg, Shortcut};
 use crate::mechanisms::Rpr3Loop;
 
 /// The 3-RPR loop of `model` at the actuated joints `q`, when `model` is planar with three
@@ -29,7 +29,7 @@ pub(crate) fn rpr3_loop(model: &ChainModel, q: &[f64]) -> Option<Rpr3Loop> {
     for (i, leg) in model.legs().iter().enumerate() {
         let c = leg.attachment().translation.vector;
         let (e, length) = match leg.shortcut? {
-            Shortcut::Distance { carrier, length } => {
+            Shortcut::Point(PointLeg::Distance { carrier, length }) => {
                 let planar = match carrier {
                     Carrier::Line { axis, .. } => axis.z.abs() <= normal_tolerance * axis.norm(),
                     Carrier::Circle { axis, .. } => {
@@ -41,7 +41,10 @@ pub(crate) fn rpr3_loop(model: &ChainModel, q: &[f64]) -> Option<Rpr3Loop> {
                 }
                 (carrier.point(q[i]), length)
             }
-            Shortcut::Telescopic { anchor, offset } => (anchor, (q[i] + offset).abs()),
+            Shortcut::Point(PointLeg::Telescopic { anchor, offset }) => {
+                (anchor, (q[i] + offset).abs())
+            }
+            Shortcut::Arc(_) => return None,
         };
         let squared = length * length - (c.z - e.z).powi(2);
         if squared < 0.0 {

@@ -1,13 +1,15 @@
 //! Closed-form sub-solvers for the legs whose end stays at a fixed distance from a point
 //! moved by the actuator alone (PRR, RRR, PUS, RUS, legs with parallelograms), or at the
-//! actuated length from a fixed point (RPR, UPS): their inverse kinematics, loop closure and
-//! actuation wrench without iterations.
+//! actuated length from a fixed point (RPR, UPS), and for the spherical legs of a pointing
+//! mechanism ([`ArcLeg`]): their inverse kinematics, loop closure and actuation wrench without
+//! iterations.
 //!
 //! A leg is recognized numerically at construction ([`recognize`]), at six generic
 //! configurations; the tests check the sub-solvers against the generic numeric path.
 
-use nalgebra::Vector3;
+use nalgebra::{Isometry3, Vector3};
 
+use super::arc::{self, ArcLeg};
 use super::description::OperationalSpace;
 use super::leg::{Leg, LegCoordinates, Motion, wrap};
 use super::space::Twist;
@@ -52,13 +54,55 @@ impl Carrier {
 /// A closed-form leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Shortcut {
+    /// A leg that holds its end point (see [`PointLeg`]).
+    Point(PointLeg),
+    /// A spherical leg that holds the pointing axis at an angle (see [`ArcLeg`]).
+    Arc(ArcLeg),
+}
+
+impl Shortcut {
+    /// The actuated coordinate that closes the leg on its platform frame `target` with
+    /// `B >= 0` (`positive`) or `B < 0`; `Err(deficit)` (m, or rad for an arc leg) when out
+    /// of reach.
+    pub(crate) fn inverse(&self, target: &Isometry3<f64>, positive: bool) -> Result<f64, f64> {
+        match self {
+            Self::Point(leg) => leg.inverse(&target.translation.vector, positive),
+            Self::Arc(leg) => leg.inverse(&leg.pointing_axis(target), positive),
+        }
+    }
+
+    /// Loop closure of the leg (m, or rad for an arc leg).
+    pub(crate) fn closure(&self, target: &Isometry3<f64>, q: f64) -> f64 {
+        match self {
+            Self::Point(leg) => leg.closure(&target.translation.vector, q),
+            Self::Arc(leg) => leg.closure(&leg.pointing_axis(target), q),
+        }
+    }
+
+    /// The row of `A` (platform twists taken at the leg's end) and the entry of `B`.
+    pub(crate) fn actuation(
+        &self,
+        target: &Isometry3<f64>,
+        q: f64,
+        twists: &[Twist],
+    ) -> ([f64; 6], f64) {
+        match self {
+            Self::Point(leg) => leg.actuation(&target.translation.vector, q, twists),
+            Self::Arc(leg) => leg.actuation(&leg.pointing_axis(target), q, twists),
+        }
+    }
+}
+
+/// A leg that holds its end point `C`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum PointLeg {
     /// The end `C` stays at `length` from the point `E(q)` of the carrier.
     Distance { carrier: Carrier, length: f64 },
     /// `C = anchor + (q + offset) s` with `s` a unit vector free to turn about `anchor`.
     Telescopic { anchor: Vector3<f64>, offset: f64 },
 }
 
-impl Shortcut {
+impl PointLeg {
     /// Unit vector from the leg's reference point (`E` or the anchor) to `c`, and the
     /// distance.
     fn direction(&self, c: &Vector3<f64>, q: f64) -> (Vector3<f64>, f64) {
@@ -170,7 +214,7 @@ impl Shortcut {
 
 /// Six deterministic generic configurations of `leg` (angles in about `[-2, 2]` rad,
 /// lengths in about `[0.1, 0.9] l`).
-fn samples(leg: &Leg, l: f64) -> impl Iterator<Item = LegCoordinates> + '_ {
+pub(crate) fn samples(leg: &Leg, l: f64) -> impl Iterator<Item = LegCoordinates> + '_ {
     (0..6).map(move |j| {
         let values: [f64; super::MAX_LEG_COORDINATES] = std::array::from_fn(|m| {
             let t = (0.9 + 1.7 * m as f64 + 2.3 * j as f64).sin();
@@ -186,10 +230,13 @@ fn samples(leg: &Leg, l: f64) -> impl Iterator<Item = LegCoordinates> + '_ {
 
 /// The closed-form sub-solver of `leg`, if its structure is one of [`Shortcut`]'s.
 pub(crate) fn recognize(leg: &Leg, space: OperationalSpace, l: f64) -> Option<Shortcut> {
-    distance_leg(leg, space, l).or_else(|| telescopic_leg(leg, l))
+    distance_leg(leg, space, l)
+        .or_else(|| telescopic_leg(leg, l))
+        .map(Shortcut::Point)
+        .or_else(|| arc::recognize(leg, space, l).map(Shortcut::Arc))
 }
 
-fn distance_leg(leg: &Leg, space: OperationalSpace, l: f64) -> Option<Shortcut> {
+fn distance_leg(leg: &Leg, space: OperationalSpace, l: f64) -> Option<PointLeg> {
     if leg.actuated != 0 || leg.coordinate_count() < 2 {
         return None;
     }
@@ -239,10 +286,10 @@ fn distance_leg(leg: &Leg, space: OperationalSpace, l: f64) -> Option<Shortcut> 
             return None;
         }
     }
-    length.map(|length| Shortcut::Distance { carrier, length })
+    length.map(|length| PointLeg::Distance { carrier, length })
 }
 
-fn telescopic_leg(leg: &Leg, l: f64) -> Option<Shortcut> {
+fn telescopic_leg(leg: &Leg, l: f64) -> Option<PointLeg> {
     let k = leg.actuated;
     if k == 0 || !matches!(leg.coordinates[k].motion, Motion::Prismatic(_)) {
         return None;
@@ -266,5 +313,5 @@ fn telescopic_leg(leg: &Leg, l: f64) -> Option<Shortcut> {
             Some(_) => {}
         }
     }
-    offset.map(|offset| Shortcut::Telescopic { anchor, offset })
+    offset.map(|offset| PointLeg::Telescopic { anchor, offset })
 }

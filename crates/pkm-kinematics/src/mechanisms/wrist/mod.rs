@@ -120,6 +120,48 @@ impl Chain {
     }
 }
 
+/// The unit vectors `v` with `e_3 . v = c3` and `e_4 . v = c4` (`e_3`, `e_4` unit vectors):
+/// the directions where two cones of common apex meet, first the one with
+/// `det(e_3, e_4, v) > 0`. Empty when they do not meet.
+///
+/// # Errors
+/// [`KinematicsError::Singular`] (parallel) when `e_3 = +-e_4` and the cones coincide, so
+/// that `v` is free on a circle.
+pub(crate) fn cone_intersection(
+    e3: &Vector3<f64>,
+    e4: &Vector3<f64>,
+    c3: f64,
+    c4: f64,
+) -> Result<Vec<Vector3<f64>>> {
+    let c = e3.dot(e4);
+    let normal = e3.cross(e4);
+    let s2 = normal.norm_squared();
+    if s2 <= f64::EPSILON * f64::EPSILON {
+        // e_3 = +-e_4: the cones are coaxial, they coincide or do not meet
+        return if (c3 - c * c4).abs() <= 1e-12 {
+            Err(KinematicsError::Singular {
+                kind: Singularity::Parallel,
+                inverse_condition: 0.0,
+            })
+        } else {
+            Ok(Vec::new())
+        };
+    }
+    let a = (c3 - c * c4) / s2;
+    let b = (c4 - c * c3) / s2;
+    let in_plane = e3 * a + e4 * b;
+    let radicand = 1.0 - in_plane.norm_squared();
+    if radicand < 0.0 {
+        return Ok(Vec::new());
+    }
+    let t = (radicand / s2).sqrt();
+    let mut out = vec![in_plane + normal * t];
+    if t > 0.0 {
+        out.push(in_plane - normal * t);
+    }
+    Ok(out)
+}
+
 /// `phi` wrapped to `(-pi, pi]`.
 fn wrap_angle(phi: f64) -> f64 {
     let wrapped = (phi + PI).rem_euclid(2.0 * PI) - PI;
@@ -328,34 +370,12 @@ impl SphericalWrist {
     pub fn forward_kinematics_directions(&self, q: &Vector<2>) -> Result<Vec<Vector3<f64>>> {
         ensure_finite("joint position", q.as_slice())?;
         let [e3, e4] = self.intermediate_axes(q);
-        let (c3, c4) = (self.params.alpha_3.cos(), self.params.alpha_4.cos());
-        let c = e3.dot(&e4);
-        let normal = e3.cross(&e4);
-        let s2 = normal.norm_squared();
-        if s2 <= f64::EPSILON * f64::EPSILON {
-            // e_3 = +-e_4: the cones are coaxial, they coincide or do not meet
-            return if (c3 - c * c4).abs() <= 1e-12 {
-                Err(KinematicsError::Singular {
-                    kind: Singularity::Parallel,
-                    inverse_condition: 0.0,
-                })
-            } else {
-                Ok(Vec::new())
-            };
-        }
-        let a = (c3 - c * c4) / s2;
-        let b = (c4 - c * c3) / s2;
-        let in_plane = e3 * a + e4 * b;
-        let radicand = 1.0 - in_plane.norm_squared();
-        if radicand < 0.0 {
-            return Ok(Vec::new());
-        }
-        let t = (radicand / s2).sqrt();
-        let mut out = vec![in_plane + normal * t];
-        if t > 0.0 {
-            out.push(in_plane - normal * t);
-        }
-        Ok(out)
+        cone_intersection(
+            &e3,
+            &e4,
+            self.params.alpha_3.cos(),
+            self.params.alpha_4.cos(),
+        )
     }
 
     /// The loop closure `(e_3 . v - cos alpha_3, e_4 . v - cos alpha_4)` of a direction `v`.
