@@ -270,6 +270,9 @@ proptest! {
         wrist_agrees(&hand, &chain, &x)?;
         let generic = ChainMechanism::new(chain.model().clone().without_closed_forms()).unwrap();
         wrist_agrees(&hand, &generic, &x)?;
+        // the two cones with the closed forms, the multistart without
+        let q = chain.inverse_kinematics(&x, WorkingMode(1)).unwrap();
+        prop_assert!(chain.forward_kinematics_is_exact(&q) && !generic.forward_kinematics_is_exact(&q));
     }
 
     /// Wrists of other arcs, set through the description's parameters.

@@ -489,10 +489,15 @@ pub fn report<const N: usize>(
         md,
         "## Assembly modes at home\n\n\
          Forward kinematics at the actuated joints of home, {}: {} assembly modes found \
-         (multistart Newton: every one is assembled, that none is missed is not proven).\n\n\
+         ({}).\n\n\
          {}\nData: [assembly_modes.csv](assembly_modes.csv).\n",
         fmt_list(a.home.q.as_slice()),
         a.assembly_modes.len(),
+        if m.forward_kinematics_is_exact(&a.home.q) {
+            "in closed form: every one is assembled, and none is missed"
+        } else {
+            "multistart Newton: every one is assembled, that none is missed is not proven"
+        },
         markdown_table(
             &[
                 "mode",

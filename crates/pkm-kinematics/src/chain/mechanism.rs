@@ -298,6 +298,24 @@ impl<const N: usize> ChainMechanism<N> {
         ))
     }
 
+    /// Whether the forward kinematics at the actuated joints `q` comes from a closed form
+    /// that finds every assembly mode (a planar mechanism of closed-form legs, a pointing
+    /// mechanism of two spherical-arc legs) rather than from the multistart, which can miss
+    /// modes (see the type's documentation).
+    #[must_use]
+    pub fn forward_kinematics_is_exact(&self, q: &Vector<N>) -> bool {
+        self.exact_assembly_modes(q).is_some()
+    }
+
+    /// The assembly modes at `q` in closed form: a planar mechanism of closed-form legs from
+    /// the 3-RPR sextic, a pointing one of two arc legs from the two cones; none otherwise.
+    fn exact_assembly_modes(&self, q: &Vector<N>) -> Option<Vec<Vector<N>>> {
+        planar::rpr3_loop(&self.model, q.as_slice())
+            .and_then(|lp| lp.assembly_modes().ok())
+            .map(|modes| poses(&modes))
+            .or_else(|| arc::assembly_modes(&self.model, q.as_slice()).map(|m| poses(&m)))
+    }
+
     /// Wraps the angular operational coordinates into `(-pi, pi]`.
     fn wrapped(&self, x: &Vector<N>) -> Vector<N> {
         Vector::<N>::from_fn(|j, _| {
@@ -409,13 +427,8 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
             max_iterations: 30,
             tolerance: 1e-12 * l,
         };
-        // a planar mechanism of closed-form legs: every mode from the 3-RPR sextic; a
-        // pointing one of two arc legs: from the two cones (both refined below like any
-        // start); otherwise the multistart
-        let exact: Option<Vec<Vector<N>>> = planar::rpr3_loop(&self.model, q.as_slice())
-            .and_then(|lp| lp.assembly_modes().ok())
-            .map(|modes| poses(&modes))
-            .or_else(|| arc::assembly_modes(&self.model, q.as_slice()).map(|m| poses(&m)));
+        // the closed-form modes are refined below like any start
+        let exact = self.exact_assembly_modes(q);
         let multistart = exact.is_none();
         let starts = (0..=FK_STARTS_PER_DOF * N)
             .take_while(|_| multistart)
