@@ -1,8 +1,11 @@
 //! [`ChainMechanism`]: the [`Mechanism`] of any valid description.
 
+use std::f64::consts::{FRAC_PI_2, PI};
+
 use nalgebra::{Isometry3, Vector3};
 
-use super::description::MechanismDescription;
+use super::arc;
+use super::description::{MechanismDescription, OperationalSpace};
 use super::leg::{LegCoordinates, PlatformMotion, wrap};
 use super::model::ChainModel;
 use super::planar;
@@ -28,7 +31,11 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   to the leg's passive twists, normalized to a unit force and oriented from the leg's first
 ///   passive joint towards its end (see [`Leg`](super::Leg)): for the common legs whose end
 ///   stays at a fixed distance from a point of the actuated sub-chain (PRR, RPR, RRR, UPS,
-///   RUS, PUS, legs with parallelograms) it is the unit force along that line.
+///   RUS, PUS, legs with parallelograms) it is the unit force along that line. A leg whose
+///   passive joints turn about two directions only (a spherical leg, all axes through one
+///   point, as the wrist's) transmits a unit couple instead, oriented along `a x c` for its
+///   first and last passive axes `a`, `c`: the wrist's row `k` is `(e_{k+3} x v) / sin
+///   alpha_{k+3}` paired with the platform twists.
 /// * Loop closure `f_i = w_i . e_i`, with `e_i = (dtheta; dp)` the closure error of the leg
 ///   when its passive joints are solved (least squares, actuator fixed at `q_i`): `f`
 ///   vanishes on the assembled configurations and `df/dx = A`, `df/dq = -B` there, since
@@ -40,9 +47,15 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   a fixed sequence of starts (deterministic, documented in [`Leg`](super::Leg)).
 ///   The shipped reference descriptions keep the hand models' numbering: the 3-PRR's and
 ///   the Orthoglide's working modes are the same indices as `Prr3`'s and `Orthoglide`'s; the
-///   tutorial's 3-RPR (one mode, positive leg lengths) is the description's mode 7.
-/// * Inverse kinematics: legs recognized as distance or telescopic legs (see
-///   [`Leg::has_closed_form`](super::Leg::has_closed_form)) in closed form; the others by
+///   tutorial's 3-RPR (one mode, positive leg lengths) is the description's mode 7. The
+///   wrist's (`examples/mechanisms/wrist.toml`) mode `k` is
+///   [`SphericalWrist`](crate::SphericalWrist)'s mode `k ^ 1`: bit `i` of both is the sign
+///   of `(e_{i+1} x e_{i+3}) . v`, but the hand model's bit 0 is 0 where that sign is positive
+///   (the branch Table 3.5 calls feasible) and its bit 1 where it is negative, so the home
+///   configuration of Table 3.3 is the hand model's mode 0 and the description's mode 1.
+/// * Inverse kinematics: legs recognized as distance, telescopic or (in a pointing space)
+///   spherical-arc legs (see [`Leg::has_closed_form`](super::Leg::has_closed_form)) in
+///   closed form; the others by
 ///   damped Gauss-Newton on the closure from a fixed sequence of starts (all coordinates 0,
 ///   then each angle at `pi/2`, `-pi/2`, `pi`) until a solution of the requested sign
 ///   converges (residual below 1e-10). Passive coordinates are solved the same way with the
@@ -53,12 +66,20 @@ const FK_STARTS_PER_DOF: usize = 32;
 /// * Forward kinematics: for a planar mechanism whose three legs have closed forms (3-PRR,
 ///   3-RPR, 3-RRR: with the actuators fixed, a 3-RPR loop), every real root of the loop's
 ///   sextic ([`Rpr3Loop`](crate::mechanisms::Rpr3Loop), which says what is guaranteed); for
-///   the others, Newton's method on `f` ([`Mechanism::forward_kinematics_near`])
+///   a pointing mechanism of two spherical-arc legs (the wrist: with the actuators fixed,
+///   the pointing axis lies on two cones), every direction where the cones meet, in closed
+///   form (at most two; none is missed, as for
+///   [`SphericalWrist`](crate::SphericalWrist)); for the others, Newton's method on `f`
+///   ([`Mechanism::forward_kinematics_near`])
 ///   from the home pose and from a Halton sequence of `32 N` starts in the box of half-width
 ///   [`ChainModel::search_radius`] around home (angles: a full turn), de-duplicated. Every
 ///   returned pose is refined by Newton's method and assembled (residual checked); that the
 ///   multistart finds every assembly mode is *not* proven (it can miss modes, particularly
-///   near singularities).
+///   near singularities). In a pointing space, `(pan, tilt)` and `(pan + pi, pi - tilt)` are
+///   the same direction; when the legs leave the platform's spin about it free (the
+///   mechanism is assembled at both), one pose is returned, with `tilt` in `[-pi/2, pi/2]`
+///   as [`pan_tilt`](crate::mechanisms::wrist::pan_tilt) gives it (on the poles
+///   `tilt = +-pi/2`, where the pan angle is undefined, the cones' path returns pan 0).
 ///
 /// # Example
 /// See [`crate::chain`].
@@ -188,9 +209,7 @@ impl<const N: usize> ChainMechanism<N> {
         let positive = mode.0 >> i & 1 == 1;
         let unreachable = |deficit| KinematicsError::Unreachable { leg: i, deficit };
         match &leg.shortcut {
-            Some(s) => s
-                .inverse(&target.translation.vector, positive)
-                .map_err(unreachable),
+            Some(s) => s.inverse(target, positive).map_err(unreachable),
             None => {
                 let l = self.model.characteristic_length();
                 let twists = platform.twists(i);
@@ -279,6 +298,24 @@ impl<const N: usize> ChainMechanism<N> {
         ))
     }
 
+    /// Whether the forward kinematics at the actuated joints `q` comes from a closed form
+    /// that finds every assembly mode (a planar mechanism of closed-form legs, a pointing
+    /// mechanism of two spherical-arc legs) rather than from the multistart, which can miss
+    /// modes (see the type's documentation).
+    #[must_use]
+    pub fn forward_kinematics_is_exact(&self, q: &Vector<N>) -> bool {
+        self.exact_assembly_modes(q).is_some()
+    }
+
+    /// The assembly modes at `q` in closed form: a planar mechanism of closed-form legs from
+    /// the 3-RPR sextic, a pointing one of two arc legs from the two cones; none otherwise.
+    fn exact_assembly_modes(&self, q: &Vector<N>) -> Option<Vec<Vector<N>>> {
+        planar::rpr3_loop(&self.model, q.as_slice())
+            .and_then(|lp| lp.assembly_modes().ok())
+            .map(|modes| poses(&modes))
+            .or_else(|| arc::assembly_modes(&self.model, q.as_slice()).map(|m| poses(&m)))
+    }
+
     /// Wraps the angular operational coordinates into `(-pi, pi]`.
     fn wrapped(&self, x: &Vector<N>) -> Vector<N> {
         Vector::<N>::from_fn(|j, _| {
@@ -288,6 +325,25 @@ impl<const N: usize> ChainMechanism<N> {
                 x[j]
             }
         })
+    }
+
+    /// For a pointing space, the assembled pose `x` (wrapped) with `|tilt| > pi/2` as
+    /// `(pan + pi, pi - tilt)`, the same direction with the platform turned by `pi` about
+    /// it, when the mechanism is assembled there too at `q` (its legs leave that spin free);
+    /// otherwise `x`.
+    fn canonical(&self, x: &Vector<N>, q: &Vector<N>) -> Vector<N> {
+        if self.model.space() != OperationalSpace::Pointing || x[1].abs() <= FRAC_PI_2 {
+            return *x;
+        }
+        let mut twin = *x;
+        twin[0] = wrap(x[0] + PI);
+        twin[1] = wrap(PI - x[1]);
+        let l = self.model.characteristic_length();
+        if self.loop_closure(&twin, q).norm() <= 1e-9 * l {
+            twin
+        } else {
+            *x
+        }
     }
 }
 
@@ -309,6 +365,14 @@ impl<const N: usize> Platform<N> {
             Twist::new(omega.x, omega.y, omega.z, v.x, v.y, v.z)
         })
     }
+}
+
+/// The poses of a list of closed-form assembly modes.
+fn poses<const N: usize, P: std::ops::Index<usize, Output = f64>>(modes: &[P]) -> Vec<Vector<N>> {
+    modes
+        .iter()
+        .map(|m| Vector::<N>::from_fn(|j, _| m[j]))
+        .collect()
 }
 
 /// Component `k` of the Halton point `index` (radical inverse in the `k`-th prime base).
@@ -363,16 +427,8 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
             max_iterations: 30,
             tolerance: 1e-12 * l,
         };
-        // a planar mechanism of closed-form legs: every mode from the 3-RPR sextic (refined
-        // below like any start); otherwise the multistart
-        let exact: Option<Vec<Vector<N>>> = planar::rpr3_loop(&self.model, q.as_slice())
-            .and_then(|lp| lp.assembly_modes().ok())
-            .map(|modes| {
-                modes
-                    .iter()
-                    .map(|m| Vector::<N>::from_fn(|j, _| m[j]))
-                    .collect()
-            });
+        // the closed-form modes are refined below like any start
+        let exact = self.exact_assembly_modes(q);
         let multistart = exact.is_none();
         let starts = (0..=FK_STARTS_PER_DOF * N)
             .take_while(|_| multistart)
@@ -397,7 +453,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
             if self.loop_closure(&x, q).norm() > 1e-9 * l {
                 continue;
             }
-            let x = self.wrapped(&x);
+            let x = self.canonical(&self.wrapped(&x), q);
             let duplicate = poses.iter().any(|p| {
                 (0..N).all(|j| {
                     let d = if self.model.space().is_angular(j) {
@@ -422,7 +478,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
         Vector::<N>::from_fn(|i, _| {
             let leg = &self.model.legs()[i];
             if let Some(s) = &leg.shortcut {
-                return s.closure(&targets[i].translation.vector, q[i]);
+                return s.closure(&targets[i], q[i]);
             }
             let coords = leg.passive(&targets[i], q[i], l);
             let twists = platform.twists(i);
@@ -443,7 +499,7 @@ impl<const N: usize> Mechanism<N> for ChainMechanism<N> {
         for (i, leg) in self.model.legs().iter().enumerate() {
             let twists = platform.twists(i);
             let (row, b_ii) = match &leg.shortcut {
-                Some(s) => s.actuation(&targets[i].translation.vector, q[i], &twists),
+                Some(s) => s.actuation(&targets[i], q[i], &twists),
                 None => {
                     let coords = leg.passive(&targets[i], q[i], l);
                     let act = leg.actuation(&coords, &twists, l);
