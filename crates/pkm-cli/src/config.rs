@@ -207,10 +207,18 @@ impl<'a> Checker<'a> {
         if (min..=max).contains(&value) {
             Ok(value)
         } else {
+            // the ends in exponent form (`1e-9`), zero as `0`
+            let end = |v: f64| {
+                if v == 0.0 {
+                    "0".to_owned()
+                } else {
+                    format!("{v:e}")
+                }
+            };
             Err(self.error(
                 field,
                 number(value),
-                &format!("must be between {min:e} and {max:e}"),
+                &format!("must be between {} and {}", end(min), end(max)),
             ))
         }
     }

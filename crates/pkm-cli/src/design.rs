@@ -4,11 +4,16 @@
 use std::path::Path;
 
 use pkm::design::{Prr3Bounds, Prr3StudyParams, WorkingModeChoice};
+use pkm::kinematics::ResourceLimits;
+use pkm::kinematics::parameter::{
+    DENSITY_DOMAIN_KG_PER_M3, LENGTH_DOMAIN_M, MASS_DOMAIN_KG, MODULUS_DOMAIN_PA,
+};
 use pkm::stiffness::Material;
 use pkm_report::Report;
 use pkm_thesis::prr3_synthesis::{Budget, Prr3StudyOutcome, prr3_report, run_prr3_study};
 use serde::Deserialize;
 
+use crate::Settings;
 use crate::config::{Checker, load};
 use crate::error::Result;
 use crate::progress;
@@ -81,14 +86,21 @@ pub struct MaterialConfig {
     pub density_kg_per_m3: f64,
 }
 
-/// Maps the file onto the study parameters and the budget.
-fn params(file: &Path, cfg: &DesignConfig) -> Result<(Prr3StudyParams, Budget)> {
+/// Maps the file onto the study parameters (within `limits`) and the budget.
+fn params(
+    file: &Path,
+    cfg: &DesignConfig,
+    limits: ResourceLimits,
+) -> Result<(Prr3StudyParams, Budget)> {
     let c = Checker::new(file);
     let budget = Budget {
         population: c.positive_int("study.population", cfg.study.population)?,
         generations: c.positive_int("study.generations", cfg.study.generations)?,
     };
-    let mut p = pkm::design::Prr3StudyParams::default();
+    let mut p = pkm::design::Prr3StudyParams {
+        limits,
+        ..Prr3StudyParams::default()
+    };
     let m = &cfg.model;
     if let Some(v) = m.relative_step {
         p.relative_step = c.fraction("model.relative_step", v)?;
@@ -105,7 +117,7 @@ fn params(file: &Path, cfg: &DesignConfig) -> Result<(Prr3StudyParams, Budget)> 
         p.min_inverse_condition = c.fraction("model.min_inverse_condition", v)?;
     }
     if let Some(v) = m.slider_mass_kg {
-        p.slider_mass = c.non_negative("model.slider_mass_kg", v)?;
+        p.slider_mass = c.within("model.slider_mass_kg", v, MASS_DOMAIN_KG)?;
     }
     if let Some(v) = m.working_mode {
         let mode = u32::try_from(v)
@@ -120,7 +132,11 @@ fn params(file: &Path, cfg: &DesignConfig) -> Result<(Prr3StudyParams, Budget)> 
     if let Some(b) = &cfg.bounds {
         for k in 0..5 {
             let lo = c.non_negative(&format!("bounds.lower_m[{k}]"), b.lower_m[k])?;
-            let hi = c.positive(&format!("bounds.upper_m[{k}]"), b.upper_m[k])?;
+            let hi = c.within(
+                &format!("bounds.upper_m[{k}]"),
+                b.upper_m[k],
+                LENGTH_DOMAIN_M,
+            )?;
             if hi <= lo {
                 return Err(c.error(
                     &format!("bounds.upper_m[{k}]"),
@@ -140,9 +156,17 @@ fn params(file: &Path, cfg: &DesignConfig) -> Result<(Prr3StudyParams, Budget)> 
             return Err(c.error("material.poisson_ratio", nu, "must lie in (-1, 0.5)"));
         }
         p.material = Material::new(
-            c.positive("material.youngs_modulus_pa", mat.youngs_modulus_pa)?,
+            c.within(
+                "material.youngs_modulus_pa",
+                mat.youngs_modulus_pa,
+                MODULUS_DOMAIN_PA,
+            )?,
             nu,
-            c.positive("material.density_kg_per_m3", mat.density_kg_per_m3)?,
+            c.within(
+                "material.density_kg_per_m3",
+                mat.density_kg_per_m3,
+                DENSITY_DOMAIN_KG_PER_M3,
+            )?,
         )
         .map_err(|e| c.error("material", "(table)", &e.to_string()))?;
     }
@@ -180,11 +204,11 @@ pub fn summary(outcome: &Prr3StudyOutcome) -> serde_json::Value {
     })
 }
 
-/// Result of `pkm design`: the report and the JSON summary.
-pub fn run(file: &Path, seed: u64, show_progress: bool) -> Result<(Report, serde_json::Value)> {
+/// Result of `pkm design` with `settings`: the report and the JSON summary.
+pub fn run(file: &Path, settings: Settings) -> Result<(Report, serde_json::Value)> {
     let cfg: DesignConfig = load(file)?;
-    let (params, budget) = params(file, &cfg)?;
-    let outcome = synthesis(&params, budget, seed, show_progress)?;
+    let (params, budget) = params(file, &cfg, settings.limits)?;
+    let outcome = synthesis(&params, budget, settings.seed, settings.progress)?;
     let mut report = Report::new();
     report.markdown = format!("# 3-PRR synthesis: {}\n\n", file.display());
     report.append(prr3_report(&outcome)?)?;

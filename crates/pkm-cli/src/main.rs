@@ -37,6 +37,12 @@ struct Cli {
     /// Print a machine-readable JSON summary on standard output (and no progress bars).
     #[arg(long, global = true)]
     json: bool,
+    /// Multiply the resource limits of every search by FACTOR (default 1: 1 GiB of memory
+    /// and 1e9 model evaluations per search). A study whose estimate exceeds them is refused
+    /// before it starts, with the estimate; raise them only for a size that is meant.
+    #[arg(long, global = true, value_name = "FACTOR", default_value_t = 1.0,
+          value_parser = limits_factor)]
+    limits: f64,
     #[command(subcommand)]
     command: Command,
 }
@@ -111,7 +117,30 @@ impl FileArgs {
     }
 }
 
+/// What every study takes from the command line: the seed, the resource limits of its
+/// searches and whether progress bars are shown.
+#[derive(Clone, Copy, Debug)]
+pub struct Settings {
+    /// Seed of every random choice.
+    pub seed: u64,
+    /// Memory and work each search may spend (`--limits` times the defaults).
+    pub limits: pkm::kinematics::ResourceLimits,
+    /// Whether progress bars are drawn.
+    pub progress: bool,
+}
+
+/// A `--limits` factor: a finite number `> 0`.
+fn limits_factor(text: &str) -> std::result::Result<f64, String> {
+    let factor: f64 = text.parse().map_err(|e| format!("{e}"))?;
+    config::positive(factor).map_err(|reason| reason.to_owned())
+}
+
 fn execute(cli: &Cli) -> Result<()> {
+    let settings = Settings {
+        seed: cli.seed,
+        limits: pkm::kinematics::ResourceLimits::DEFAULT.scaled(cli.limits),
+        progress: !cli.json,
+    };
     if let Some(threads) = cli.threads {
         rayon::ThreadPoolBuilder::new()
             .num_threads(usize::from(threads))
@@ -121,7 +150,6 @@ fn execute(cli: &Cli) -> Result<()> {
                 message: e.to_string(),
             })?;
     }
-    let progress = !cli.json;
     // the output folder is checked before the computation, which may take minutes
     let out = cli.command.out();
     for stale in Report::check_destination(&out)? {
@@ -137,10 +165,10 @@ fn execute(cli: &Cli) -> Result<()> {
             } else {
                 reproduce::Budget::Full
             });
-            ("reproduce", reproduce::run(budget, cli.seed, progress)?)
+            ("reproduce", reproduce::run(budget, settings)?)
         }
-        Command::Design(a) => ("design", design::run(&a.file, cli.seed, progress)?),
-        Command::Place(a) => ("place", place::run(&a.file, cli.seed, progress)?),
+        Command::Design(a) => ("design", design::run(&a.file, settings)?),
+        Command::Place(a) => ("place", place::run(&a.file, settings)?),
         Command::Motors(a) => ("motors", motors::run(&a.file)?),
         Command::Trajectory(a) => ("trajectory", trajectory::run(&a.file)?),
         Command::Analyze(a) => ("analyze", analyze::run(&a.file.file, &a.settings)?),

@@ -4,6 +4,8 @@
 
 use std::path::Path;
 
+use pkm::kinematics::parameter::{LENGTH_DOMAIN_M, MASS_DOMAIN_KG, SPEED_DOMAIN};
+use pkm::kinematics::trajectory::MAX_SAMPLES;
 use pkm::motors::{
     BallScrew, BallScrewSpec, Catalogue, Check, InertiaReflection, RATIO_DOMAIN, SizingCriteria,
 };
@@ -129,10 +131,17 @@ fn params(file: &Path, cfg: &MotorsConfig) -> Result<MotorStudyParams> {
         })?,
     };
     let t = &cfg.trajectories;
-    let speed = c.positive("trajectories.speed_m_per_s", t.speed_m_per_s)?;
+    let speed = c.within("trajectories.speed_m_per_s", t.speed_m_per_s, SPEED_DOMAIN)?;
     let samples = c.positive_int("trajectories.samples", t.samples)?;
     if samples < 2 {
         return Err(c.error("trajectories.samples", samples, "must be at least 2"));
+    }
+    if samples > MAX_SAMPLES {
+        return Err(c.error(
+            "trajectories.samples",
+            samples,
+            "must be at most 1000000 (the trajectory sampling budget)",
+        ));
     }
     let defaults = pkm_thesis::motor_selection::criteria();
     let criteria = SizingCriteria {
@@ -157,10 +166,17 @@ fn params(file: &Path, cfg: &MotorsConfig) -> Result<MotorStudyParams> {
         screw,
         reflection: cfg.candidates.inertia_reflection,
         criteria,
-        radii: c.list("trajectories.radii_m", &t.radii_m, |f, v| c.positive(f, v))?,
+        radii: c.list("trajectories.radii_m", &t.radii_m, |f, v| {
+            c.within(f, v, LENGTH_DOMAIN_M)
+        })?,
         speed,
         samples,
-        extra_mass: c.finite("trajectories.extra_mass_kg", t.extra_mass_kg)?,
+        // a change of the wrist mass, either sign, of at most the largest mass
+        extra_mass: c.within(
+            "trajectories.extra_mass_kg",
+            t.extra_mass_kg,
+            (-MASS_DOMAIN_KG.1, MASS_DOMAIN_KG.1),
+        )?,
     })
 }
 

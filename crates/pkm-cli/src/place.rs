@@ -4,10 +4,12 @@
 
 use std::path::Path;
 
+use pkm::kinematics::ResourceLimits;
 use pkm_report::Report;
 use pkm_thesis::path_placement::{self as study, Progress, StudyBudget, StudyParams, StudyResults};
 use serde::Deserialize;
 
+use crate::Settings;
 use crate::config::{Checker, load};
 use crate::error::Result;
 use crate::progress;
@@ -38,8 +40,13 @@ pub struct PlaceStudyConfig {
     pub map_resolution: i64,
 }
 
-/// Maps the file onto [`StudyParams`].
-fn params(file: &Path, cfg: &PlaceConfig, seed: u64) -> Result<StudyParams> {
+/// Maps the file onto [`StudyParams`], each search within `limits`.
+fn params(
+    file: &Path,
+    cfg: &PlaceConfig,
+    seed: u64,
+    limits: ResourceLimits,
+) -> Result<StudyParams> {
     let c = Checker::new(file);
     let s = &cfg.study;
     Ok(StudyParams {
@@ -50,6 +57,7 @@ fn params(file: &Path, cfg: &PlaceConfig, seed: u64) -> Result<StudyParams> {
             population: c.positive_int("study.population", s.population)?,
             generations: c.positive_int("study.generations", s.generations)?,
             map_resolution: c.positive_int("study.map_resolution", s.map_resolution)?,
+            limits,
         },
         seed,
         widths: c.list("study.widths_m", &s.widths_m, |f, v| c.positive(f, v))?,
@@ -109,10 +117,11 @@ pub fn summary(results: &StudyResults) -> serde_json::Value {
     })
 }
 
-/// Result of `pkm place`: the report and the JSON summary.
-pub fn run(file: &Path, seed: u64, show_progress: bool) -> Result<(Report, serde_json::Value)> {
+/// Result of `pkm place` with `settings`: the report and the JSON summary.
+pub fn run(file: &Path, settings: Settings) -> Result<(Report, serde_json::Value)> {
     let cfg: PlaceConfig = load(file)?;
-    let results = placement(&params(file, &cfg, seed)?, show_progress)?;
+    let params = params(file, &cfg, settings.seed, settings.limits)?;
+    let results = placement(&params, settings.progress)?;
     let mut report = Report::new();
     report.markdown = format!("# Path placement: {}\n\n", file.display());
     report.append(study::report(&results)?)?;

@@ -7,11 +7,13 @@ use std::time::Instant;
 
 use clap::ValueEnum;
 use pkm::design::Prr3StudyParams;
+use pkm::kinematics::ResourceLimits;
 use pkm_report::Report;
 use pkm_thesis::motor_selection;
 use pkm_thesis::path_placement::{self as place_study, StudyBudget, StudyParams};
 use pkm_thesis::prr3_synthesis::{Budget as DesignBudget, prr3_report};
 
+use crate::Settings;
 use crate::error::Result;
 
 /// How much computing `reproduce` spends.
@@ -32,15 +34,21 @@ struct Plan {
     place: StudyParams,
 }
 
-fn plan(budget: Budget, seed: u64) -> Plan {
-    let thesis = pkm::design::Prr3StudyParams::default();
+fn plan(budget: Budget, seed: u64, limits: ResourceLimits) -> Plan {
+    let thesis = pkm::design::Prr3StudyParams {
+        limits,
+        ..Prr3StudyParams::default()
+    };
     let widths = StudyParams::default().widths;
     match budget {
         Budget::Full => Plan {
             design: (thesis, DesignBudget::thesis()),
             samples: motor_selection::SAMPLES,
             place: StudyParams {
-                budget: StudyBudget::THESIS,
+                budget: StudyBudget {
+                    limits,
+                    ..StudyBudget::THESIS
+                },
                 seed,
                 widths,
             },
@@ -55,7 +63,10 @@ fn plan(budget: Budget, seed: u64) -> Plan {
             ),
             samples: 200,
             place: StudyParams {
-                budget: StudyBudget::QUICK,
+                budget: StudyBudget {
+                    limits,
+                    ..StudyBudget::QUICK
+                },
                 seed,
                 widths,
             },
@@ -80,6 +91,7 @@ fn plan(budget: Budget, seed: u64) -> Plan {
                     population: 56,
                     generations: 1,
                     map_resolution: 3,
+                    limits,
                 },
                 seed,
                 widths: widths.into_iter().take(1).collect(),
@@ -102,9 +114,10 @@ fn nest(report: Report, dir: &str) -> Result<Report> {
     Ok(out)
 }
 
-/// Runs the three studies at `budget` from `seed`: the report and the JSON summary.
-pub fn run(budget: Budget, seed: u64, show_progress: bool) -> Result<(Report, serde_json::Value)> {
-    let plan = plan(budget, seed);
+/// Runs the three studies at `budget` with `settings`: the report and the JSON summary.
+pub fn run(budget: Budget, settings: Settings) -> Result<(Report, serde_json::Value)> {
+    let (seed, show_progress) = (settings.seed, settings.progress);
+    let plan = plan(budget, seed, settings.limits);
     let mut seconds = Vec::new();
 
     let start = Instant::now();

@@ -610,3 +610,39 @@ fn analyze_settings_and_descriptions_are_checked() {
     refused(&["/dev/zero"], &["/dev/zero", "larger than"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn sizes_beyond_the_resource_limits_are_refused_before_the_computation() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/budget");
+    for file in tomls(&dir) {
+        let out = scratch("budget");
+        let start = std::time::Instant::now();
+        let output = pkm(&[
+            &subcommand(&file),
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(
+            output.status.code(),
+            Some(1),
+            "{}: {stderr}",
+            file.display()
+        );
+        assert!(
+            stderr.contains("needed, more than the limit") && stderr.contains("--limits"),
+            "{}: {stderr}",
+            file.display()
+        );
+        assert!(start.elapsed().as_secs() < 60, "{}", file.display());
+        assert!(!out.exists());
+    }
+    // the flag takes a positive factor
+    for bad in ["0", "-2", "nan", "x"] {
+        let output = pkm(&["--limits", bad, "design", "examples/configs/design.toml"]);
+        assert_eq!(output.status.code(), Some(2), "--limits {bad}");
+    }
+    let help = String::from_utf8_lossy(&pkm(&["--help"]).stdout).into_owned();
+    assert!(help.contains("--limits <FACTOR>"), "{help}");
+}

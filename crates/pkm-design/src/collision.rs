@@ -15,6 +15,7 @@ pub(crate) use capsules::Interference;
 /// `B_i`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SliderShape {
     /// Half length along the actuator (m).
     pub half_length: f64,
@@ -27,6 +28,7 @@ pub struct SliderShape {
 /// clearance and no sliders.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct CollisionSettings {
     /// Smallest allowed distance between the surfaces of two non-adjacent links (m).
     pub clearance: f64,

@@ -53,12 +53,14 @@ impl RigidBody {
     /// inertia tensor `inertia` about the centre of mass (kg m^2, body axes).
     ///
     /// # Errors
-    /// [`DynamicsError::Parameter`] for a negative or non-finite mass,
+    /// [`DynamicsError::Parameter`] for a mass outside
+    /// [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG) or a principal moment
+    /// above [`INERTIA_DOMAIN_KG_M2`](pkm_kinematics::parameter::INERTIA_DOMAIN_KG_M2),
     /// [`DynamicsError::NonFinite`] for a non-finite centre of mass or inertia entry,
     /// [`DynamicsError::InertiaNotSymmetric`], [`DynamicsError::InertiaNotPositive`] and
     /// [`DynamicsError::TriangleInequality`] for a non-physical inertia tensor.
     pub fn new(mass: f64, centre_of_mass: Vector3<f64>, inertia: Matrix3<f64>) -> Result<Self> {
-        ensure_non_negative("mass", mass)?;
+        pkm_kinematics::ensure_mass("mass", mass)?;
         ensure_finite("centre of mass", centre_of_mass.as_slice())?;
         ensure_finite("inertia", inertia.as_slice())?;
         let scale = inertia.abs().max();
@@ -84,6 +86,7 @@ impl RigidBody {
         if moments[0] + moments[1] < moments[2] - tol {
             return Err(DynamicsError::TriangleInequality { moments });
         }
+        pkm_kinematics::ensure_inertia("inertia", moments[2].max(0.0))?;
         Ok(Self {
             mass,
             centre_of_mass,

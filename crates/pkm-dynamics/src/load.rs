@@ -12,17 +12,39 @@ pub const THESIS_GRAVITY: f64 = 9.81;
 ///
 /// The direction is free: the thesis' wrist uses `g = (0, -9.81, 0)` in its frame `R_1`
 /// (eq. A.1); the Orthoglide's direction is not given by the thesis (see the Orthoglide model).
+///
+/// With `serde`, a field is stored as its vector and deserializes through [`Gravity::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "Vector3<f64>", into = "Vector3<f64>")
+)]
 pub struct Gravity(Vector3<f64>);
+
+impl TryFrom<Vector3<f64>> for Gravity {
+    type Error = DynamicsError;
+    fn try_from(g: Vector3<f64>) -> Result<Self> {
+        Self::new(g)
+    }
+}
+
+impl From<Gravity> for Vector3<f64> {
+    fn from(g: Gravity) -> Self {
+        g.0
+    }
+}
 
 impl Gravity {
     /// The gravity field of acceleration `g` (m/s^2, base frame).
     ///
     /// # Errors
-    /// [`DynamicsError::NonFinite`] for a non-finite component.
+    /// [`DynamicsError::NonFinite`] for a non-finite component,
+    /// [`DynamicsError::Parameter`] for a magnitude outside
+    /// [`ACCELERATION_DOMAIN`](pkm_kinematics::parameter::ACCELERATION_DOMAIN).
     pub fn new(g: Vector3<f64>) -> Result<Self> {
         ensure_finite("gravity", g.as_slice())?;
+        pkm_kinematics::ensure_acceleration("gravity", g.norm())?;
         Ok(Self(g))
     }
 
@@ -52,14 +74,32 @@ impl Gravity {
 ///
 /// Sign: the wrench acts *on* the mechanism; a cutting force is the force the workpiece
 /// exerts on the tool.
+///
+/// With `serde`, a wrench deserializes through [`ExternalWrench::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "ExternalWrenchFields")
+)]
 pub struct ExternalWrench {
     body: usize,
     point: Vector3<f64>,
     force: Vector3<f64>,
     moment: Vector3<f64>,
 }
+
+pkm_kinematics::deserialize_through!(
+    ExternalWrench,
+    ExternalWrenchFields {
+        body: usize,
+        point: Vector3<f64>,
+        force: Vector3<f64>,
+        moment: Vector3<f64>,
+    },
+    DynamicsError,
+    |f| ExternalWrench::new(f.body, f.point, f.force, f.moment)
+);
 
 impl ExternalWrench {
     /// The wrench `(force, moment)` (N, N m, base frame) applied at `point` (m, frame of body
@@ -68,7 +108,9 @@ impl ExternalWrench {
     /// The body index is checked against the mechanism when the wrench is used.
     ///
     /// # Errors
-    /// [`DynamicsError::NonFinite`] for a non-finite component.
+    /// [`DynamicsError::NonFinite`] for a non-finite component,
+    /// [`DynamicsError::Parameter`] for a force or moment component outside
+    /// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN).
     pub fn new(
         body: usize,
         point: Vector3<f64>,
@@ -78,6 +120,10 @@ impl ExternalWrench {
         ensure_finite("wrench point", point.as_slice())?;
         ensure_finite("force", force.as_slice())?;
         ensure_finite("moment", moment.as_slice())?;
+        for (&f, &m) in force.iter().zip(&moment) {
+            pkm_kinematics::ensure_force("force", f)?;
+            pkm_kinematics::ensure_force("moment", m)?;
+        }
         Ok(Self {
             body,
             point,

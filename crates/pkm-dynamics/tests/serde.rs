@@ -84,3 +84,22 @@ fn prr3_dynamics_rebuilds_its_bodies_from_its_masses() {
     with_bodies["bodies"] = json!([]);
     assert!(serde_json::from_value::<Prr3Dynamics>(with_bodies).is_err());
 }
+
+#[test]
+fn gravity_and_wrenches_deserialize_through_their_constructors() {
+    use nalgebra::Vector3;
+    use pkm_dynamics::{ExternalWrench, Gravity};
+    let g = Gravity::down_z();
+    assert_eq!(
+        round_trip(&g),
+        json!([0.0, 0.0, -pkm_dynamics::THESIS_GRAVITY])
+    );
+    assert!(serde_json::from_value::<Gravity>(json!([0.0, 0.0, 1e300])).is_err());
+    let w = ExternalWrench::force_at(1, Vector3::x(), Vector3::new(1.0, 2.0, 3.0)).unwrap();
+    let value = round_trip(&w);
+    let bad = with(value.clone(), &["force"], json!([1e300, 0.0, 0.0]));
+    assert!(serde_json::from_value::<ExternalWrench>(bad).is_err());
+    let mut unknown = value;
+    unknown["forse"] = json!([0.0, 0.0, 0.0]);
+    assert!(serde_json::from_value::<ExternalWrench>(unknown).is_err());
+}

@@ -9,7 +9,7 @@
 
 use nalgebra::{Rotation3, Vector3};
 
-use crate::error::{KinematicsError, Result, ensure_direction, ensure_finite, ensure_non_negative};
+use crate::error::{KinematicsError, Result, ensure_direction, ensure_finite};
 use crate::linalg::Vector;
 use crate::mechanism::{JointLimits, Mechanism, WorkingMode};
 use crate::mechanisms::{Orthoglide, SphericalWrist, wrist::DirectionMotion};
@@ -208,14 +208,15 @@ impl<P, O> ToolComposition<P, O> {
     /// orienter's centre along the tool direction.
     ///
     /// # Errors
-    /// [`KinematicsError::Parameter`] for a negative or non-finite tool length.
+    /// [`KinematicsError::Parameter`] for a tool length that is neither 0 nor within
+    /// [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M).
     pub fn new(
         positioner: P,
         orienter: O,
         mounting: Rotation3<f64>,
         tool_length: f64,
     ) -> Result<Self> {
-        ensure_non_negative("l_tool", tool_length)?;
+        crate::parameter::ensure_length_or_zero("l_tool", tool_length)?;
         Ok(Self {
             positioner,
             orienter,

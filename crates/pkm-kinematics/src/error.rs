@@ -165,11 +165,17 @@ pub enum KinematicsError {
         reason: String,
     },
     /// A size the caller chose would need more work or memory than the limit allows (e.g.
-    /// a trajectory sampled every picosecond). Nothing was allocated; raise the limit where
-    /// the call offers one (e.g. [`Trajectory::sample_every_within`]) if the size is meant.
+    /// a trajectory sampled every picosecond, a workspace lattice of step `1e-9 R`). Nothing
+    /// was allocated; if the size is meant, raise the limit where the call offers one:
+    /// [`Trajectory::sample_every_within`] for trajectory samples, a
+    /// [`ResourceLimits`](crate::ResourceLimits) for memory and work (the `pkm` command's
+    /// `--limits` flag scales both).
     ///
     /// [`Trajectory::sample_every_within`]: crate::trajectory::Trajectory::sample_every_within
-    #[error("{what}: {estimate:.3e} needed, more than the limit of {limit}")]
+    #[error(
+        "{what}: {estimate:.3e} needed, more than the limit of {limit} (if the size is meant, \
+         raise the limit with {raise})"
+    )]
     OverBudget {
         /// What is counted (e.g. `"trajectory samples"`).
         what: &'static str,
@@ -177,6 +183,8 @@ pub enum KinematicsError {
         estimate: f64,
         /// The limit in force.
         limit: usize,
+        /// Where the limit is raised (e.g. ``"`Trajectory::sample_every_within`"``).
+        raise: &'static str,
     },
     /// A description file cannot be read or is not valid TOML for a description (syntax,
     /// unknown or missing fields); `message` is the parser's, with the line and column.

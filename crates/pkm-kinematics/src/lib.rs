@@ -6,6 +6,7 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod budget;
 pub mod chain;
 mod checked;
 pub mod composition;
@@ -21,6 +22,7 @@ pub mod workspace;
 
 pub use nalgebra as na;
 
+pub use budget::ResourceLimits;
 pub use chain::{ChainMechanism, ChainModel, MechanismDescription};
 pub use error::{KinematicsError, Result, Singularity};
 pub use indices::{
@@ -36,7 +38,11 @@ pub use mechanisms::wrist::{
     BodyRates, DirectionMotion, SphericalWrist, SphericalWristParams, WristBody, WristMotion,
 };
 pub use mechanisms::{Orthoglide, OrthoglideParams, Prr3, Prr3Leg, Prr3Params};
-pub use parameter::{ParameterError, ensure_length, ensure_non_negative, ensure_positive};
+pub use parameter::{
+    ParameterError, ensure_acceleration, ensure_angle, ensure_density, ensure_force,
+    ensure_inertia, ensure_length, ensure_length_or_zero, ensure_mass, ensure_modulus,
+    ensure_non_negative, ensure_positive, ensure_speed, ensure_stiffness, ensure_time,
+};
 pub use workspace::{
     OrientationRange, RegularShape, RegularWorkspace, RegularWorkspaceSearch, regular_workspace,
 };

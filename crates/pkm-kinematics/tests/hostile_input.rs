@@ -137,13 +137,88 @@ fn a_tiny_time_step_is_refused_before_allocating() {
 }
 
 #[test]
-fn a_very_slow_speed_is_refused_when_sampled() {
+fn a_very_slow_speed_is_refused_where_it_enters_or_when_sampled() {
+    // the reproducer, `speed = 1e-300`, is outside the speed domain
+    match SpeedProfile::constant(1e-300) {
+        Err(KinematicsError::Parameter(e)) => assert_eq!(e.name, "V_p"),
+        other => panic!("{other:?}"),
+    }
+    // the slowest speed of the domain is accepted, and its samples are budgeted
     let path = Path::rectangle(0.10, 0.05).unwrap();
-    let traj = Trajectory::new(path, SpeedProfile::constant(1e-300).unwrap()).unwrap();
-    assert!(matches!(
-        traj.sample_every(1e-3),
-        Err(KinematicsError::OverBudget { .. })
-    ));
+    let traj = Trajectory::new(path, SpeedProfile::constant(1e-9).unwrap()).unwrap();
+    match traj.sample_every(1e-3) {
+        Err(e @ KinematicsError::OverBudget { .. }) => {
+            assert!(e.to_string().contains("sample_every_within"), "{e}");
+        }
+        other => panic!("{:?}", other.map(|s| s.len())),
+    }
+}
+
+/// Lengths, angles, speeds and accelerations of the Orthoglide, the paths, the speed
+/// profiles, the thesis' trajectories and the tool composition are checked against their
+/// documented domains where they enter, with their own names.
+#[test]
+fn physical_parameters_outside_their_domains_are_refused_with_their_names() {
+    use pkm_kinematics::Orthoglide;
+    use pkm_kinematics::mechanisms::LegGeometry;
+    let name = |r: Result<(), KinematicsError>| match r {
+        Err(KinematicsError::Parameter(e)) => e.name,
+        other => panic!("{other:?}"),
+    };
+    let leg = LegGeometry::ORTHOGLIDE_3AXIS;
+    let ortho = |l: f64, leg: LegGeometry| Orthoglide::new(l, leg).map(|_| ());
+    assert_eq!(name(ortho(1e300, leg)), "L");
+    assert_eq!(
+        name(ortho(
+            0.3,
+            LegGeometry {
+                foot_length: 1e300,
+                ..leg
+            }
+        )),
+        "L_f"
+    );
+    assert_eq!(
+        name(ortho(
+            0.3,
+            LegGeometry {
+                foot_angle: 1e300,
+                ..leg
+            }
+        )),
+        "lambda"
+    );
+    assert!(
+        ortho(
+            0.3,
+            LegGeometry {
+                foot_length: 0.0,
+                ..leg
+            }
+        )
+        .is_ok()
+    );
+    let profile = |p: SpeedProfile| p.validate();
+    assert_eq!(
+        name(profile(SpeedProfile::Constant { speed: 1e300 })),
+        "V_p"
+    );
+    assert_eq!(
+        name(profile(SpeedProfile::Trapezoidal {
+            max_speed: 1.0,
+            max_acceleration: 1e300,
+        })),
+        "a_max"
+    );
+    assert_eq!(name(Path::rectangle(1e300, 0.05).map(|_| ())), "L");
+    assert_eq!(
+        name(TrajectoryI::new(Vector3::zeros(), 0.05, 1e300, 0.5).map(|_| ())),
+        "phi"
+    );
+    assert_eq!(
+        name(TrajectoryI::new(Vector3::zeros(), 0.05, 0.0, 1e5).map(|_| ())),
+        "V_p"
+    );
 }
 
 #[test]

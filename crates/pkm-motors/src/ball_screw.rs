@@ -7,6 +7,7 @@ use crate::error::{MotorsError, Result, ensure_efficiency, ensure_non_negative, 
 /// Unchecked parameters of a ball screw; [`BallScrew::new`] checks them.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct BallScrewSpec {
     /// Diameter (m), `2 r_bs`.
     pub diameter: f64,

@@ -25,6 +25,7 @@ pub fn rad_per_s_to_rpm(omega: f64) -> f64 {
 /// and `L_LL` by 2 and `K_E,LL` by `sqrt(3)`.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct ElectricSpec {
     /// Torque constant `K_t` (N m/A), eq. (4.4): `I = tau / K_t`.
     pub torque_constant: f64,
@@ -128,6 +129,7 @@ impl From<ElectricConstants> for ElectricSpec {
 /// Unchecked data sheet of a servomotor in SI units; [`Motor::new`] checks it.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MotorSpec {
     /// Model name (e.g. `"MPP0923D"`).
     pub name: String,
@@ -309,6 +311,7 @@ pub enum InertiaSide {
 /// motor shaft, as in Table 3.7.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct GearmotorSpec {
     /// Model name.
     pub name: String,

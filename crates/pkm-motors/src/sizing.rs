@@ -49,6 +49,7 @@ impl Check {
 /// Settings of the sizing checks.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SizingCriteria {
     /// Factor on the rotor inertia in (3.23)-(3.24): 1.5 in the thesis.
     pub inertia_factor: f64,

@@ -19,6 +19,7 @@ pub enum TransmissionKind {
 /// Unchecked parameters of a reduction; [`Transmission::new`] checks them.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct TransmissionSpec {
     /// Kind of reduction.
     pub kind: TransmissionKind,

@@ -8,7 +8,9 @@ use nalgebra::Vector3;
 use pkm_dynamics::{ExternalWrench, MotionState};
 use pkm_kinematics::indices::inverse_condition_number;
 use pkm_kinematics::trajectory::PathPlacement;
-use pkm_kinematics::{JointLimits, KinematicsError, Mechanism, Vector, WorkingMode};
+use pkm_kinematics::{
+    JointLimits, KinematicsError, Mechanism, ResourceLimits, Vector, WorkingMode,
+};
 use pkm_motors::{DriveChain, EnergyBreakdown, MotorMap, Regeneration};
 
 use crate::error::{PathPlaceError, Result};
@@ -174,6 +176,13 @@ pub trait Placement: Sync {
     fn evaluate_free(&self, free: &[f64]) -> Result<PlacementReport> {
         self.evaluate(&self.variables().full(free)?)
     }
+
+    /// The memory and work one search on the problem may spend ([`scan`](crate::scan),
+    /// [`place_mono`](crate::place_mono)); the work counts placements evaluated. The
+    /// default is [`ResourceLimits::default`].
+    fn resource_limits(&self) -> ResourceLimits {
+        ResourceLimits::default()
+    }
 }
 
 impl<D: PlacementDynamics> Placement for PlacementProblem<D> {
@@ -191,6 +200,10 @@ impl<D: PlacementDynamics> Placement for PlacementProblem<D> {
 
     fn evaluate(&self, values: &[f64; 6]) -> Result<PlacementReport> {
         PlacementProblem::evaluate(self, values)
+    }
+
+    fn resource_limits(&self) -> ResourceLimits {
+        self.resources
     }
 }
 
@@ -212,6 +225,7 @@ pub struct PlacementProblem<D> {
     regeneration: Regeneration,
     conditioning: bool,
     stiffness: Option<Arc<dyn PlacementStiffness>>,
+    resources: ResourceLimits,
 }
 
 /// `Ok` if every drive's motor has the electric constants the energy (4.4)-(4.10) needs.
@@ -250,7 +264,17 @@ impl<D: PlacementDynamics> PlacementProblem<D> {
             regeneration: Regeneration::Recovered,
             conditioning: false,
             stiffness: None,
+            resources: ResourceLimits::default(),
         })
+    }
+
+    /// The same problem with other limits on the memory and work of a search
+    /// ([`Placement::resource_limits`]; default [`ResourceLimits::default`]), e.g. for a
+    /// scan finer than the default allows.
+    #[must_use]
+    pub fn with_resource_limits(mut self, limits: ResourceLimits) -> Self {
+        self.resources = limits;
+        self
     }
 
     /// The same problem with a cutting load along the path (sec. 4.3.2).

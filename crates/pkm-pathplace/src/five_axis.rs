@@ -56,7 +56,7 @@ use nalgebra::{Rotation3, Vector3};
 use pkm_dynamics::{CuttingForces, ExternalWrench, OrienterDynamics};
 use pkm_kinematics::composition::ToolComposition;
 use pkm_kinematics::trajectory::{ToolState, ToolTrajectory};
-use pkm_kinematics::{KinematicsError, ParameterError, WorkingMode};
+use pkm_kinematics::{KinematicsError, ParameterError, ResourceLimits, WorkingMode};
 use pkm_motors::{DriveChain, Regeneration};
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
@@ -70,11 +70,26 @@ use crate::variables::{PlacementVariables, placement_of};
 /// A 5-axis tool path in its frame `F_p`: tool-tip motion and unit tool direction (from the
 /// wrist centre to the tip) with its first two time derivatives, at strictly increasing
 /// times.
+///
+/// With `serde`, the path deserializes through [`ToolPath::new`].
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "ToolPathFields")
+)]
 pub struct ToolPath {
     states: Vec<ToolState>,
 }
+
+pkm_kinematics::deserialize_through!(
+    ToolPath,
+    ToolPathFields {
+        states: Vec<ToolState>,
+    },
+    PathPlaceError,
+    |f| ToolPath::new(f.states)
+);
 
 impl ToolPath {
     /// Checks and stores the states: at least two, finite, strictly increasing time, unit
@@ -218,6 +233,7 @@ pub struct FiveAxisProblem<D, O> {
     machine: ToolComposition<PlacementProblem<D>, Orienter<O>>,
     tool: ToolPath,
     cutting: Option<(CuttingForces, usize)>,
+    resources: ResourceLimits,
 }
 
 impl<D: PlacementDynamics, O: OrienterDynamics> FiveAxisProblem<D, O> {
@@ -243,11 +259,21 @@ impl<D: PlacementDynamics, O: OrienterDynamics> FiveAxisProblem<D, O> {
                 e => PathPlaceError::Kinematics(e),
             })?;
         let centre = tool.centre_path(&machine)?;
+        let resources = Placement::resource_limits(machine.positioner());
         Ok(Self {
             machine: machine.map_positioner(|arm| arm.with_path(centre)),
             tool,
             cutting: None,
+            resources,
         })
+    }
+
+    /// The same problem with other limits on the memory and work of a search
+    /// ([`Placement::resource_limits`]; by default the arm's).
+    #[must_use]
+    pub fn with_resource_limits(mut self, limits: ResourceLimits) -> Self {
+        self.resources = limits;
+        self
     }
 
     /// The same problem with the cutting forces `forces` at the tool tip; the arm gets them
@@ -369,5 +395,9 @@ impl<D: PlacementDynamics, O: OrienterDynamics> Placement for FiveAxisProblem<D,
             3,
         )?);
         Ok(report)
+    }
+
+    fn resource_limits(&self) -> ResourceLimits {
+        self.resources
     }
 }

@@ -84,23 +84,44 @@ impl<T: StiffnessModel<3> + Send + Sync + std::fmt::Debug> PlacementStiffness fo
 
 /// Actuator limits of constraint (4.20) beyond the joint range (which the mechanism's
 /// [`joint_limits`](pkm_kinematics::Mechanism::joint_limits) gives).
+///
+/// With `serde`, the limits deserialize through [`ActuatorLimits::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "ActuatorLimitsFields")
+)]
 pub struct ActuatorLimits {
     rate: [f64; 3],
     torque: [f64; 3],
 }
+
+pkm_kinematics::deserialize_through!(
+    ActuatorLimits,
+    ActuatorLimitsFields {
+        rate: [f64; 3],
+        torque: [f64; 3],
+    },
+    PathPlaceError,
+    |f| ActuatorLimits::new(f.rate, f.torque)
+);
 
 impl ActuatorLimits {
     /// Largest joint rate `qdot_iu` (m/s or rad/s) and motor torque `tau_iu` (N m) of each
     /// actuator.
     ///
     /// # Errors
-    /// [`PathPlaceError::Parameter`] for a non-positive or non-finite limit.
+    /// [`PathPlaceError::Parameter`] for a non-positive limit, a rate outside
+    /// [`SPEED_DOMAIN`](pkm_kinematics::parameter::SPEED_DOMAIN) or a torque outside
+    /// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN).
     pub fn new(rate: [f64; 3], torque: [f64; 3]) -> Result<Self> {
         for (&r, &t) in rate.iter().zip(&torque) {
-            ensure_positive("joint rate limit", r)?;
-            ensure_positive("motor torque limit", t)?;
+            pkm_kinematics::ensure_speed("joint rate limit", r)?;
+            pkm_kinematics::ensure_force(
+                "motor torque limit",
+                ensure_positive("motor torque limit", t)?,
+            )?;
         }
         Ok(Self { rate, torque })
     }
@@ -149,8 +170,14 @@ pub(crate) fn feed_force(
 /// Cutting forces of sec. 4.3.2 applied at a point of a body, along the feed direction (the
 /// tool-tip velocity) and a tool axis fixed in the path frame; the force is
 /// [`CuttingForces::force`] of `pkm-dynamics`.
+///
+/// With `serde`, the load deserializes through [`CuttingLoad::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "CuttingLoadFields")
+)]
 pub struct CuttingLoad {
     forces: CuttingForces,
     body: usize,
@@ -158,28 +185,41 @@ pub struct CuttingLoad {
     tool_axis: Vector3<f64>,
 }
 
+pkm_kinematics::deserialize_through!(
+    CuttingLoad,
+    CuttingLoadFields {
+        forces: CuttingForces,
+        body: usize,
+        point: Vector3<f64>,
+        tool_axis: Vector3<f64>,
+    },
+    PathPlaceError,
+    |f| CuttingLoad::new(f.forces, f.body, f.point, f.tool_axis)
+);
+
 impl CuttingLoad {
     /// `forces` (feed, axial, radial; N) at `point` (m, frame of body `body`), with the tool
     /// axis `tool_axis` given in the path frame `F_p` (normalized here).
     ///
     /// # Errors
-    /// [`PathPlaceError::Parameter`] for a non-finite force or point, or a tool axis
-    /// of zero length.
+    /// [`PathPlaceError::Parameter`] for a force component outside
+    /// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN), a non-finite point, or a
+    /// tool axis of zero length.
     pub fn new(
         forces: CuttingForces,
         body: usize,
         point: Vector3<f64>,
         tool_axis: Vector3<f64>,
     ) -> Result<Self> {
-        for v in [forces.feed, forces.axial, forces.radial]
-            .iter()
-            .chain(point.iter())
-        {
+        for f in [forces.feed, forces.axial, forces.radial] {
+            pkm_kinematics::ensure_force("cutting force", f)?;
+        }
+        for v in &point {
             if !v.is_finite() {
                 return Err(PathPlaceError::Parameter(ParameterError {
-                    name: "cutting load",
+                    name: "cutting load point",
                     value: *v,
-                    reason: "forces and point must be finite",
+                    reason: "must be finite",
                 }));
             }
         }

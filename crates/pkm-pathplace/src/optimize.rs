@@ -1,6 +1,6 @@
 //! Mono-objective (4.21) and multiobjective (4.22)/(4.30) path placement on `pkm-moo`.
 
-use pkm_kinematics::ParameterError;
+use pkm_kinematics::{KinematicsError, ParameterError};
 use pkm_moo::{
     Evaluation, EvaluationError, LocalOptimizer, LocalOptions, Nsga3, Problem, Sense, Termination,
     Variable, das_dennis, decision::correlation_matrix, minimize,
@@ -197,8 +197,14 @@ pub struct MonoResult {
 /// Mono-objective placement (4.21): the constrained local optimizer of `pkm-moo`
 /// (augmented-Lagrangian Nelder-Mead, the role of `fmincon`) from `n_starts` Sobol' starts.
 ///
+/// Before any start is drawn, the `n_starts * options.max_evaluations` placements and the
+/// memory of the starts and their runs (a decision vector each, twice) are checked against
+/// the problem's [`resource_limits`](Placement::resource_limits).
+///
 /// # Errors
-/// [`PathPlaceError::Moo`] for bad options; [`PathPlaceError`] from the re-evaluation.
+/// [`PathPlaceError::Moo`] for bad options; [`PathPlaceError::Kinematics`] with
+/// [`KinematicsError::OverBudget`] beyond the limits; [`PathPlaceError`] from the
+/// re-evaluation.
 pub fn place_mono<P: Placement + ?Sized>(
     problem: &P,
     objective: Objective,
@@ -207,6 +213,16 @@ pub fn place_mono<P: Placement + ?Sized>(
     options: LocalOptions,
     seed: u64,
 ) -> Result<MonoResult> {
+    let limits = problem.resource_limits();
+    let starts = n_starts as f64;
+    limits.check_work(
+        "placements of the multi-start search",
+        starts * options.max_evaluations as f64,
+    )?;
+    limits.check_memory(
+        "starts of the multi-start search (bytes)",
+        2.0 * starts * decision_vector_bytes(problem.variables().free().len()),
+    )?;
     let single = SingleObjective::new(problem, objective, sense);
     let (best, runs) = LocalOptimizer::new(options)?.multi_start(&single, n_starts, &[], seed)?;
     let vars = single.variables();
@@ -368,9 +384,16 @@ pub fn place_multi<P: Placement + ?Sized>(
 /// behind figs. 4.13-4.16. Each entry is the decision vector and the report, or the error
 /// when the placement cannot be evaluated (out of reach). Runs in parallel (rayon).
 ///
+/// The grid's size is checked before anything is allocated: its point count (an
+/// overflowing product is refused) against the work of the problem's
+/// [`resource_limits`](Placement::resource_limits), and its memory (a decision vector and a
+/// report per point) against their memory.
+///
 /// # Errors
 /// [`PathPlaceError::DimensionMismatch`] when `counts` does not match the free variables,
-/// [`PathPlaceError::Parameter`] for a zero count.
+/// [`PathPlaceError::Parameter`] for a zero count, [`PathPlaceError::Kinematics`] with
+/// [`KinematicsError::OverBudget`] beyond the limits (raise them with
+/// [`PlacementProblem::with_resource_limits`](crate::PlacementProblem::with_resource_limits)).
 pub fn scan<P: Placement + ?Sized>(
     problem: &P,
     counts: &[usize],
@@ -403,7 +426,21 @@ pub fn scan<P: Placement + ?Sized>(
             }
         })
         .collect();
-    let total: usize = counts.iter().product();
+    let limits = problem.resource_limits();
+    let over = || KinematicsError::OverBudget {
+        what: "placements of the scan",
+        estimate: counts.iter().map(|&c| c as f64).product(),
+        limit: limits.max_work,
+        raise: pkm_kinematics::budget::RAISE,
+    };
+    let total = counts
+        .iter()
+        .try_fold(1usize, |n, &c| n.checked_mul(c))
+        .ok_or_else(over)?;
+    limits.check_work("placements of the scan", total as f64)?;
+    let per_point =
+        2.0 * decision_vector_bytes(vars.len()) + report_bytes(problem.actuator_count());
+    limits.check_memory("scan results (bytes)", total as f64 * per_point)?;
     let points: Vec<Vec<f64>> = (0..total)
         .map(|mut index| {
             let mut x = vec![0.0; axes.len()];
@@ -425,4 +462,17 @@ pub fn scan<P: Placement + ?Sized>(
             (x, report)
         })
         .collect())
+}
+
+/// Bytes of a decision vector of `n` values on the heap, with its header.
+fn decision_vector_bytes(n: usize) -> f64 {
+    (std::mem::size_of::<Vec<f64>>() + 8 * n) as f64
+}
+
+/// Bytes of a [`PlacementReport`] of `n` actuators (with its `Result`), with its vectors:
+/// per actuator an energy breakdown, a joint range, a peak rate and torque and four
+/// constraints (the violations are few and not counted).
+fn report_bytes(n: usize) -> f64 {
+    let per_actuator = std::mem::size_of::<pkm_motors::EnergyBreakdown>() + 16 + 8 + 8 + 4 * 8;
+    (std::mem::size_of::<Result<PlacementReport>>() + n * per_actuator) as f64
 }

@@ -12,11 +12,26 @@ use crate::error::{PathPlaceError, Result, ensure_positive};
 /// Build it from the rectangle of sec. 4.3.2 ([`PathSamples::rectangle`]), from any
 /// [`Trajectory`] of `pkm-kinematics` ([`PathSamples::from_trajectory`]), from explicit states
 /// ([`PathSamples::new`]) or from waypoints in a CSV file ([`PathSamples::from_csv_reader`]).
+///
+/// With `serde`, the samples deserialize through [`PathSamples::new`].
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "PathSamplesFields")
+)]
 pub struct PathSamples {
     states: Vec<CartesianState>,
 }
+
+pkm_kinematics::deserialize_through!(
+    PathSamples,
+    PathSamplesFields {
+        states: Vec<CartesianState>,
+    },
+    PathPlaceError,
+    |f| PathSamples::new(f.states)
+);
 
 impl PathSamples {
     /// Checks and stores the states: at least two, finite, strictly increasing time.

@@ -14,6 +14,7 @@ pub const VARIABLE_NAMES: [&str; 6] = ["x_Op", "y_Op", "z_Op", "phi", "theta", "
 /// One placement variable: free within bounds, or fixed.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub enum Bound {
     /// Free in `[lower, upper]` (m or rad).
     Free {
@@ -29,12 +30,45 @@ pub enum Bound {
 /// Which of the six placement variables `(x_Op, y_Op, z_Op, phi, theta, psi)` (m, m, m, rad,
 /// rad, rad; sec. 4.2.1, eq. 4.3 with the Euler angles of fig. 4.1b) are free, and their
 /// bounds. The free ones, in this order, are the decision vector of the optimizers.
+///
+/// With `serde`, the variables are stored as their six `bounds` and deserialize through
+/// [`PlacementVariables::new`] (which free variables there are follows from the bounds).
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(
+        into = "PlacementVariablesFields",
+        try_from = "PlacementVariablesFields"
+    )
+)]
 pub struct PlacementVariables {
     bounds: [Bound; 6],
     free: [usize; 6],
     n_free: usize,
+}
+
+/// The serialized form of [`PlacementVariables`], checked by [`PlacementVariables::new`].
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PlacementVariablesFields {
+    bounds: [Bound; 6],
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<PlacementVariablesFields> for PlacementVariables {
+    type Error = PathPlaceError;
+    fn try_from(f: PlacementVariablesFields) -> Result<Self> {
+        Self::new(f.bounds)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<PlacementVariables> for PlacementVariablesFields {
+    fn from(v: PlacementVariables) -> Self {
+        Self { bounds: v.bounds }
+    }
 }
 
 impl PlacementVariables {

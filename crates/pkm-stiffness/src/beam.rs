@@ -2,7 +2,7 @@
 
 use nalgebra::{Matrix6, SMatrix};
 
-use crate::error::{Result, ensure_positive};
+use crate::error::Result;
 use crate::material::Material;
 use crate::section::CrossSection;
 
@@ -21,23 +21,41 @@ use crate::section::CrossSection;
 /// assert!(((c * k) - nalgebra::Matrix6::identity()).norm() < 1e-9);
 /// # Ok::<(), pkm_stiffness::StiffnessError>(())
 /// ```
+///
+/// With `serde`, a beam deserializes through [`Beam::new`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "BeamFields")
+)]
 pub struct Beam {
     length: f64,
     section: CrossSection,
     material: Material,
 }
 
+pkm_kinematics::deserialize_through!(
+    Beam,
+    BeamFields {
+        length: f64,
+        section: CrossSection,
+        material: Material,
+    },
+    crate::StiffnessError,
+    |f| Beam::new(f.length, f.section, f.material)
+);
+
 impl Beam {
     /// A beam of length `length` (m).
     ///
     /// # Errors
-    /// [`crate::StiffnessError::Parameter`] if the length is not finite and positive
-    /// (section and material are valid by construction).
+    /// [`crate::StiffnessError::Parameter`] if the length is outside
+    /// [`LENGTH_DOMAIN_M`](pkm_kinematics::parameter::LENGTH_DOMAIN_M) (section and
+    /// material are valid by construction).
     pub fn new(length: f64, section: CrossSection, material: Material) -> Result<Self> {
         Ok(Self {
-            length: ensure_positive("L", length)?,
+            length: pkm_kinematics::ensure_length("L", length)?,
             section,
             material,
         })

@@ -1,7 +1,8 @@
 //! Isotropic linear-elastic materials.
 
-use crate::error::{Result, StiffnessError, ensure_positive};
+use crate::error::{Result, StiffnessError};
 use pkm_kinematics::ParameterError;
+use pkm_kinematics::{ensure_density, ensure_modulus};
 
 /// An isotropic linear-elastic material: Young modulus `E`, shear modulus `G` and density.
 ///
@@ -34,6 +35,7 @@ pub struct Material {
 /// The plain fields of a [`Material`], as they are (de)serialized; validated on conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct MaterialSpec {
     /// Young modulus `E` (Pa).
     pub youngs_modulus: f64,
@@ -68,7 +70,7 @@ impl Material {
     /// [`StiffnessError::Parameter`] if `E` or the density is not finite and positive,
     /// or if `nu` is outside `(-1, 0.5)`, the range of a stable isotropic material.
     pub fn new(youngs_modulus: f64, poisson_ratio: f64, density: f64) -> Result<Self> {
-        let e = ensure_positive("E", youngs_modulus)?;
+        let e = ensure_modulus("E", youngs_modulus)?;
         if !(poisson_ratio > -1.0 && poisson_ratio < 0.5) {
             return Err(StiffnessError::Parameter(ParameterError {
                 name: "nu",
@@ -89,9 +91,9 @@ impl Material {
         density: f64,
     ) -> Result<Self> {
         Ok(Self {
-            youngs_modulus: ensure_positive("E", youngs_modulus)?,
-            shear_modulus: ensure_positive("G", shear_modulus)?,
-            density: ensure_positive("density", density)?,
+            youngs_modulus: ensure_modulus("E", youngs_modulus)?,
+            shear_modulus: ensure_modulus("G", shear_modulus)?,
+            density: ensure_density("density", density)?,
         })
     }
 

@@ -17,7 +17,7 @@ use nalgebra::{DMatrix, Matrix3, Matrix6, SMatrix, Unit, Vector3};
 use pkm_kinematics::ParameterError;
 
 use crate::beam::Beam;
-use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
+use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::section::CrossSection;
 use crate::vjm::{JointAxis, JointKind, smallest_relative_eigenvalue};
@@ -143,7 +143,7 @@ impl FrameStructure {
     ) -> Result<NodeId> {
         ensure_finite("joint axis", joint.axis.as_slice())?;
         if let Some(k) = stiffness {
-            ensure_positive("joint stiffness", k)?;
+            pkm_kinematics::ensure_stiffness("joint stiffness", k)?;
         }
         let parent = self.node(parent)?.clone();
         let unknown = self.unknowns;

@@ -124,6 +124,7 @@ const SINGULAR_RATIO: f64 = 1e-12;
 /// conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OrthoglideStiffnessSpec {
     /// The kinematic model and its leg geometry (`L`, `L_f`, `lambda`, `d`, `e`); `d > 0`.
     pub robot: Orthoglide,
@@ -347,7 +348,9 @@ impl OrthoglideStiffness {
     pub fn new(spec: OrthoglideStiffnessSpec) -> Result<Self> {
         let actuator_compliance = match spec.actuator {
             ActuatorStiffness::Rigid => 0.0,
-            ActuatorStiffness::Spring { stiffness } => 1.0 / ensure_positive("k_act", stiffness)?,
+            ActuatorStiffness::Spring { stiffness } => {
+                1.0 / pkm_kinematics::ensure_stiffness("k_act", stiffness)?
+            }
         };
         let geometry = spec.robot.leg_geometry();
         let half_side = Beam::new(

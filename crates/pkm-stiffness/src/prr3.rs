@@ -6,7 +6,7 @@ use pkm_kinematics::{Mechanism, Prr3, Prr3Leg, Vector, WorkingMode};
 use crate::StiffnessModel;
 use crate::accuracy::PlanarStiffness;
 use crate::beam::Beam;
-use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
+use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::section::CrossSection;
@@ -18,6 +18,7 @@ use crate::vjm::{JointAxis, Leg, LegElement, VjmModel, smallest_relative_eigenva
 /// which drops the 1-dof spring `V_s1` from the chain (2.32).
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub enum ActuatorStiffness {
     /// Infinitely stiff actuators.
     #[default]
@@ -32,6 +33,7 @@ pub enum ActuatorStiffness {
 /// The parameters of a [`Prr3Stiffness`], as they are (de)serialized; validated on conversion.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Prr3StiffnessSpec {
     /// The kinematic model (`R`, `r`, `L_b`).
     pub robot: Prr3,
@@ -141,7 +143,9 @@ impl Prr3Stiffness {
     pub fn new(spec: Prr3StiffnessSpec) -> Result<Self> {
         let actuator_compliance = match spec.actuator {
             ActuatorStiffness::Rigid => 0.0,
-            ActuatorStiffness::Spring { stiffness } => 1.0 / ensure_positive("K_act", stiffness)?,
+            ActuatorStiffness::Spring { stiffness } => {
+                1.0 / pkm_kinematics::ensure_stiffness("K_act", stiffness)?
+            }
         };
         let robot = spec.robot;
         let leg = Beam::new(robot.bar_length(), spec.leg_section, spec.material)?;

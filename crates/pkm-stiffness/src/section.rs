@@ -1,12 +1,14 @@
 //! Cross-sections of beams: area, second moments of area, torsion constant.
 
-use crate::error::{Result, StiffnessError, ensure_positive};
+use crate::error::{Result, StiffnessError};
 use pkm_kinematics::ParameterError;
+use pkm_kinematics::ensure_length;
 
 /// The shape and dimensions of a beam cross-section, in the beam's local frame: `x` along the
 /// beam axis, `y` and `z` the principal axes of the section.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub enum SectionShape {
     /// Solid circle of radius `radius` (m): the thesis' `r_j` and `r_p` (sec. 2.3.5).
     SolidCircle {
@@ -85,7 +87,7 @@ impl CrossSection {
         let pi = std::f64::consts::PI;
         let (area, i_y, i_z, torsion_constant) = match shape {
             SectionShape::SolidCircle { radius } => {
-                let r = ensure_positive("radius", radius)?;
+                let r = ensure_length("radius", radius)?;
                 let i = pi * r.powi(4) / 4.0;
                 (pi * r * r, i, i, 2.0 * i)
             }
@@ -93,8 +95,8 @@ impl CrossSection {
                 outer_radius,
                 inner_radius,
             } => {
-                let ro = ensure_positive("outer_radius", outer_radius)?;
-                let ri = ensure_positive("inner_radius", inner_radius)?;
+                let ro = ensure_length("outer_radius", outer_radius)?;
+                let ri = ensure_length("inner_radius", inner_radius)?;
                 if ri >= ro {
                     return Err(StiffnessError::Parameter(ParameterError {
                         name: "inner_radius",
@@ -106,8 +108,8 @@ impl CrossSection {
                 (pi * (ro * ro - ri * ri), i, i, 2.0 * i)
             }
             SectionShape::Rectangle { width, height } => {
-                let w = ensure_positive("width", width)?;
-                let h = ensure_positive("height", height)?;
+                let w = ensure_length("width", width)?;
+                let h = ensure_length("height", height)?;
                 let (a, b) = if w >= h { (w, h) } else { (h, w) };
                 let ratio = b / a;
                 let j = a * b.powi(3) * (1.0 / 3.0 - 0.21 * ratio * (1.0 - ratio.powi(4) / 12.0));

@@ -27,7 +27,7 @@ use nalgebra::{
     Vector3, Vector6,
 };
 
-use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
+use crate::error::{Result, StiffnessError, ensure_finite};
 
 /// Relative tolerance under which a direction of a leg's passive motion is taken as absent.
 const RANK_TOLERANCE: f64 = 1e-10;
@@ -202,7 +202,7 @@ impl Leg {
                 }
                 LegElement::Spring1 { joint, stiffness } => {
                     ensure_finite("joint axis", joint.axis.as_slice())?;
-                    ensure_positive("spring stiffness", *stiffness)?;
+                    pkm_kinematics::ensure_stiffness("spring stiffness", *stiffness)?;
                 }
                 LegElement::Spring6 { compliance } => {
                     ensure_finite("spring compliance", compliance.as_slice())?;

@@ -17,7 +17,7 @@ use pkm_report::markdown_table;
 use pkm_stiffness::OrthoglideStiffness;
 
 use crate::error::Result;
-use crate::path_placement::{cell, placement_text};
+use crate::path_placement::{StudyBudget, cell, placement_text};
 use pkm_moo::Sense;
 use pkm_pathplace::orthoglide::{
     FEED_RATE, SAMPLING_STEP, STUDY_REGENERATION, orthoglide_3axis_rectangle,
@@ -64,18 +64,21 @@ pub struct BeyondResults {
     pub five_axis_reference: PlacementReport,
 }
 
-/// Runs the three multi-start searches with `starts` starts of `evaluations` evaluations.
+/// Runs the three multi-start searches with the budget's starts, evaluations per start and
+/// resource limits.
 ///
 /// # Errors
 /// Those of the problems' set-up, of [`place_mono`] and of the reference evaluation.
-pub fn run(starts: usize, evaluations: usize, seed: u64) -> Result<BeyondResults> {
+pub fn run(budget: &StudyBudget, seed: u64) -> Result<BeyondResults> {
+    let starts = budget.starts;
     let options = LocalOptions {
-        max_evaluations: evaluations,
+        max_evaluations: budget.evaluations_per_start,
         ..LocalOptions::default()
     };
     let rectangle = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?
-        .with_stiffness(OrthoglideStiffness::assumed_3axis()?);
-    let five = five_axis_problem()?;
+        .with_stiffness(OrthoglideStiffness::assumed_3axis()?)
+        .with_resource_limits(budget.limits);
+    let five = five_axis_problem()?.with_resource_limits(budget.limits);
     Ok(BeyondResults {
         energy_optimum: place_mono(
             &rectangle,

@@ -107,8 +107,20 @@ pub fn cases() -> Vec<Case> {
 /// The Orthoglide 5-axis arm of Table 3.11 with the wrist mass increased by `extra_mass` (kg).
 ///
 /// # Errors
-/// Those of the model's constructors (a negative total mass).
+/// [`ThesisError::Parameter`](crate::ThesisError::Parameter) naming `extra_mass` when its
+/// magnitude exceeds the largest mass of
+/// [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG); those of the model's
+/// constructors (a negative total mass).
 pub fn arm(extra_mass: f64) -> Result<OrthoglideDynamics> {
+    let (_, max) = pkm_kinematics::parameter::MASS_DOMAIN_KG;
+    if !(-max..=max).contains(&extra_mass) {
+        return Err(pkm_kinematics::ParameterError::new(
+            "extra_mass",
+            extra_mass,
+            "must be a mass between -1e6 kg and 1e6 kg",
+        )
+        .into());
+    }
     let masses = OrthoglideMasses {
         platform: OrthoglideMasses::ORTHOGLIDE_5AXIS.platform + extra_mass,
         ..OrthoglideMasses::ORTHOGLIDE_5AXIS
@@ -143,13 +155,15 @@ pub fn duty_cycles(
             speed,
         )?),
     };
+    // sampled first: the sampler checks the count against its budget before allocating
+    let tools = trajectory.sample_tool(samples)?;
     let (mut t, mut v, mut a, mut f) = (
-        Vec::with_capacity(samples),
-        [(); 3].map(|()| Vec::with_capacity(samples)),
-        [(); 3].map(|()| Vec::with_capacity(samples)),
-        [(); 3].map(|()| Vec::with_capacity(samples)),
+        Vec::with_capacity(tools.len()),
+        [(); 3].map(|()| Vec::with_capacity(tools.len())),
+        [(); 3].map(|()| Vec::with_capacity(tools.len())),
+        [(); 3].map(|()| Vec::with_capacity(tools.len())),
     );
-    for tool in trajectory.sample_tool(samples)? {
+    for tool in tools {
         let s = tool.tip;
         let state = MotionState::from_operational(robot, s.x, s.xdot, s.xddot, WorkingMode(0))?;
         let tau = model.actuator_forces(&state, &[])?;

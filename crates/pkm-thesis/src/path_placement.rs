@@ -20,6 +20,7 @@
 use std::fmt::Write;
 
 use pkm_dynamics::OrthoglideDynamics;
+use pkm_kinematics::ResourceLimits;
 use pkm_moo::LocalOptions;
 use pkm_report::svg::{HeatMap, Plot, Series, Style, scatter_matrix};
 use pkm_report::{Report, markdown_table, relative_difference};
@@ -101,6 +102,9 @@ pub struct StudyBudget {
     pub generations: usize,
     /// Grid points along each axis of the energy maps (>= 1).
     pub map_resolution: usize,
+    /// The memory and work each search (a multi-start search, a map's scan) may spend; a
+    /// search beyond them is refused before it starts.
+    pub limits: ResourceLimits,
 }
 
 impl StudyBudget {
@@ -111,6 +115,7 @@ impl StudyBudget {
         population: 56,
         generations: 6,
         map_resolution: 9,
+        limits: ResourceLimits::DEFAULT,
     };
 
     /// The thesis' budgets where it gives them: 4000 evaluations of the 4-objective run
@@ -122,6 +127,7 @@ impl StudyBudget {
         population: 56,
         generations: 72,
         map_resolution: 41,
+        limits: ResourceLimits::DEFAULT,
     };
 }
 
@@ -281,7 +287,7 @@ pub fn table_4_4_with(
     let mut rows = Vec::with_capacity(widths.len());
     notify(observer, stage, 0, widths.len());
     for (k, &width) in widths.iter().enumerate() {
-        let problem = problem_of(width)?;
+        let problem = problem_of(width)?.with_resource_limits(budget.limits);
         let mode = problem.regeneration();
         let mono = |sense, offset| -> Result<MonoResult> {
             Ok(place_mono(
@@ -347,12 +353,17 @@ pub fn table_4_6(
 /// The maps of figs. 4.13-4.16 for the 0.03 m x 0.06 m rectangle at 0.66 m/s, on
 /// `resolution x resolution` grids over the placement bounds: `(x, z)` at `y = 0, phi = 0`
 /// (fig. 4.13), `(x, y)` at `z = 0, phi = 0` (fig. 4.14) and at `phi = 45 deg` (fig. 4.15),
-/// `(x, phi)` at `y = z = 0` (fig. 4.16).
+/// `(x, phi)` at `y = z = 0` (fig. 4.16); each map's scan within `limits`.
 ///
 /// # Errors
-/// [`crate::ThesisError::Parameter`] for a zero resolution; set-up errors.
-pub fn energy_maps(resolution: usize, observer: Observer<'_>) -> Result<Vec<EnergyMap>> {
-    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+/// [`crate::ThesisError::Parameter`] for a zero resolution; a map beyond `limits`
+/// ([`pkm_kinematics::KinematicsError::OverBudget`]); set-up errors.
+pub fn energy_maps(
+    resolution: usize,
+    limits: ResourceLimits,
+    observer: Observer<'_>,
+) -> Result<Vec<EnergyMap>> {
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?.with_resource_limits(limits);
     let specs: [(&str, &str, [usize; 2], [f64; 6]); 4] = [
         (
             "fig_4_13",
@@ -443,10 +454,10 @@ pub fn run(params: &StudyParams, observer: Observer<'_>) -> Result<StudyResults>
     notify(observer, Stage::Table46, 0, 1);
     let (table_4_6, at_thesis_placements) = table_4_6(&params.budget, params.seed)?;
     notify(observer, Stage::Table46, 1, 1);
-    let maps = energy_maps(params.budget.map_resolution, observer)?;
-    notify(observer, Stage::Beyond, 0, 1);
     let b = &params.budget;
-    let beyond = beyond::run(b.starts, b.evaluations_per_start, params.seed)?;
+    let maps = energy_maps(b.map_resolution, b.limits, observer)?;
+    notify(observer, Stage::Beyond, 0, 1);
+    let beyond = beyond::run(b, params.seed)?;
     notify(observer, Stage::Beyond, 1, 1);
     let fitted_motor = fitted_motor::run(
         &params.widths,
@@ -792,6 +803,7 @@ mod tests {
             population: 20,
             generations: 3,
             map_resolution: 3,
+            limits: ResourceLimits::DEFAULT,
         };
         let params = StudyParams {
             budget,

@@ -58,6 +58,7 @@ pub const SCATTER_NAMES: [&str; 7] = ["m_t", "R_w", "R", "r", "L_b", "r_j", "r_p
 /// i.e. `population * generations` evaluations.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Budget {
     /// Designs per generation.
     pub population: usize,

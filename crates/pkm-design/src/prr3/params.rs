@@ -1,7 +1,7 @@
 //! The parameters of a 3-PRR study: the design variables and their bounds (2.44), the working
 //! mode, the home posture, the objectives, and every modelling choice the thesis leaves open.
 
-use pkm_kinematics::ParameterError;
+use pkm_kinematics::{ParameterError, ResourceLimits};
 use pkm_stiffness::{AccuracyRequirements, ActuatorStiffness, Material};
 
 use crate::collision::CollisionSettings;
@@ -15,6 +15,7 @@ pub const VARIABLE_NAMES: [&str; 5] = ["R", "r", "L_b", "r_j", "r_p"];
 /// Bounds of the design variables `[R, r, L_b, r_j, r_p]` (m).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Prr3Bounds {
     /// Lower bounds (m).
     pub lower: [f64; 5],
@@ -47,6 +48,7 @@ pub enum WorkingModeChoice {
 /// give (ERRATA, gaps).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub enum HomePosture {
     /// A fixed centre (m, m) and orientation (rad).
     Fixed {
@@ -143,6 +145,7 @@ impl Prr3Objective {
 /// Every parameter of a 3-PRR study; [`Prr3Study::new`](super::Prr3Study::new) validates them.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Prr3StudyParams {
     /// Bounds of `[R, r, L_b, r_j, r_p]` (Table 2.2).
     pub bounds: Prr3Bounds,
@@ -172,6 +175,11 @@ pub struct Prr3StudyParams {
     pub collisions: Option<CollisionSettings>,
     /// The objectives, in order.
     pub objectives: Vec<Prr3Objective>,
+    /// The memory and work one design evaluation may spend (default
+    /// [`ResourceLimits::default`]); [`validate`](Self::validate) checks the estimates of
+    /// [`evaluation_estimate`](Self::evaluation_estimate) against them.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub limits: ResourceLimits,
 }
 
 impl Default for Prr3StudyParams {
@@ -194,6 +202,7 @@ impl Default for Prr3StudyParams {
             home: HomePosture::default(),
             collisions: None,
             objectives: vec![Prr3Objective::MovingMass, Prr3Objective::WorkspaceRadius],
+            limits: ResourceLimits::default(),
         }
     }
 }
@@ -203,10 +212,16 @@ impl Prr3StudyParams {
     ///
     /// # Errors
     /// [`DesignError::Parameter`] for bounds that are not finite with
-    /// `0 <= lower <= upper` (and `R, r, L_b` bounds positive), a negative slider mass, a
+    /// `0 <= lower <= upper` (and `R, r, L_b` bounds positive), a slider mass outside
+    /// [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG), a
     /// threshold outside `(0, 1]`, a negative orientation range, zero orientation samples, a
     /// step outside `(0, 1)`, a working mode outside `0..8`, a non-finite home posture, bad
-    /// interference settings, or no objective.
+    /// interference settings, or no objective;
+    /// [`DesignError::Kinematics`] with
+    /// [`KinematicsError::OverBudget`](pkm_kinematics::KinematicsError::OverBudget) when
+    /// one evaluation would need more memory or work than [`limits`](Self::limits) allow
+    /// (e.g. `relative_step = 1e-9` or `orientation_samples = 1e9`; raise `limits` if the
+    /// resolution is meant).
     pub fn validate(&self) -> Result<()> {
         let b = &self.bounds;
         for (k, &name) in VARIABLE_NAMES.iter().enumerate() {
@@ -219,7 +234,7 @@ impl Prr3StudyParams {
                 }));
             }
         }
-        pkm_kinematics::ensure_non_negative("slider_mass", self.slider_mass)?;
+        pkm_kinematics::ensure_mass("slider_mass", self.slider_mass)?;
         let c = ensure_positive("min_inverse_condition", self.min_inverse_condition)?;
         if c > 1.0 {
             return Err(DesignError::Parameter(ParameterError {
@@ -228,9 +243,8 @@ impl Prr3StudyParams {
                 reason: "must be <= 1",
             }));
         }
-        if !(self.orientation_range >= 0.0 && self.orientation_range.is_finite())
-            || self.orientation_samples == 0
-        {
+        pkm_kinematics::ensure_angle("orientation_range", self.orientation_range)?;
+        if self.orientation_range < 0.0 || self.orientation_samples == 0 {
             return Err(DesignError::Parameter(ParameterError {
                 name: "orientation_range",
                 value: self.orientation_range,
@@ -277,6 +291,41 @@ impl Prr3StudyParams {
                 reason: "need at least one objective",
             }));
         }
+        let (bytes, work) = self.evaluation_estimate();
+        self.limits
+            .check_memory("3-PRR design evaluation memory (bytes)", bytes)?;
+        self.limits
+            .check_work("3-PRR design evaluation (poses checked)", work)?;
         Ok(())
+    }
+
+    /// Estimated memory (bytes) and work (poses checked) of one design evaluation, from the
+    /// lattice step, the orientation samples and the home search, before anything is
+    /// allocated:
+    ///
+    /// * the workspace search checks at most the `pi (S + 1)^2` lattice positions of its
+    ///   `S = floor(1 / relative_step)` shells, at each the `2 n - 1` orientations of the
+    ///   fine grid (`n` = `orientation_samples`), and holds one shell of `2 pi (S + 1)`
+    ///   points (48 bytes each) and the `3 n` orientation samples (8 bytes each);
+    /// * a home search ([`HomePosture::BestConditioned`], [`HomePosture::MaxRegularWorkspace`])
+    ///   adds its `2 pi / step` candidate orientations (8 bytes each, one pose each; the
+    ///   race stops a losing candidate at its first failing pose).
+    ///
+    /// The re-check on a grid refined `k` times ([`Prr3Study::verify`](super::Prr3Study::verify))
+    /// costs about `k^3` times the search.
+    #[must_use]
+    pub fn evaluation_estimate(&self) -> (f64, f64) {
+        let tau = 2.0 * std::f64::consts::PI;
+        let shells = (1.0 / self.relative_step).floor() + 1.0;
+        let n = self.orientation_samples as f64;
+        let fine = (2.0 * n - 1.0).max(1.0);
+        let candidates = match self.home {
+            HomePosture::Fixed { .. } => 0.0,
+            HomePosture::BestConditioned { step, .. }
+            | HomePosture::MaxRegularWorkspace { step, .. } => (tau / step).ceil(),
+        };
+        let bytes = tau * shells * 48.0 + 3.0 * n * 8.0 + candidates * 8.0;
+        let work = 0.5 * tau * shells * shells * fine + candidates;
+        (bytes, work)
     }
 }

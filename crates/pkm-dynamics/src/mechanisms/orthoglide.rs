@@ -8,7 +8,7 @@ use pkm_kinematics::{
 };
 
 use crate::body::RigidBody;
-use crate::error::{DynamicsError, Result, ensure_non_negative};
+use crate::error::{DynamicsError, Result};
 use crate::inverse::{DynamicsSample, InverseDynamics, apply_wrench, check_wrenches};
 use crate::kinematics::{BodyKinematics, BodyMotion};
 pub use crate::load::CuttingForces;
@@ -42,6 +42,7 @@ pub const PLATFORM: usize = 3 * PER_LEG;
 /// are rods of length `d` along their rotation axis, with a radius of gyration about it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OrthoglideMasses {
     /// `m_a` (kg): moving part of the prismatic actuator.
     pub actuator: f64,
@@ -128,6 +129,7 @@ pub struct OrthoglideDynamics {
 /// The defining parameters of an [`OrthoglideDynamics`] (its serialized form).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OrthoglideDynamicsParams {
     /// The kinematic model.
     pub robot: Orthoglide,
@@ -293,8 +295,10 @@ impl OrthoglideDynamics {
     /// The model of `robot` with the masses `masses`.
     ///
     /// # Errors
-    /// [`DynamicsError::Parameter`] for a
-    /// negative or non-finite mass or gyration radius.
+    /// [`DynamicsError::Parameter`] for a mass outside
+    /// [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG) or a gyration radius
+    /// that is negative or above
+    /// [`LENGTH_DOMAIN_M`](pkm_kinematics::parameter::LENGTH_DOMAIN_M).
     pub fn new(robot: Orthoglide, masses: OrthoglideMasses) -> Result<Self> {
         let m = masses;
         for (name, v) in [
@@ -305,10 +309,10 @@ impl OrthoglideDynamics {
             ("m_5", m.platform_side),
             ("m_6", m.platform_link),
             ("m_p", m.platform),
-            ("rho_gyr", m.side_gyration_radius),
         ] {
-            ensure_non_negative(name, v)?;
+            pkm_kinematics::ensure_mass(name, v)?;
         }
+        pkm_kinematics::ensure_length_or_zero("rho_gyr", m.side_gyration_radius)?;
         let geometry = robot.leg_geometry();
         let (l_b, d) = (robot.link_length(), geometry.parallelogram_width);
         let point = |mass: f64| RigidBody::point_mass(mass, Vector3::zeros());

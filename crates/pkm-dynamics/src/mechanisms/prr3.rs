@@ -6,7 +6,7 @@ use nalgebra::{
 use pkm_kinematics::{Mechanism, Prr3};
 
 use crate::body::RigidBody;
-use crate::error::{Result, ensure_non_negative, ensure_positive};
+use crate::error::Result;
 use crate::inverse::InverseDynamics;
 use crate::kinematics::{BodyKinematics, BodyMotion};
 use crate::load::Gravity;
@@ -61,7 +61,10 @@ impl Prr3Masses {
     ///
     /// # Errors
     /// [`DynamicsError::Parameter`](crate::DynamicsError::Parameter) for a
-    /// negative radius or slider mass, or a non-positive density.
+    /// negative radius, a radius above
+    /// [`LENGTH_DOMAIN_M`](pkm_kinematics::parameter::LENGTH_DOMAIN_M), a density outside
+    /// [`DENSITY_DOMAIN_KG_PER_M3`](pkm_kinematics::parameter::DENSITY_DOMAIN_KG_PER_M3) or
+    /// a slider mass outside [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG).
     pub fn new(
         bar_radius: f64,
         platform_bar_radius: f64,
@@ -69,10 +72,10 @@ impl Prr3Masses {
         slider_mass: f64,
     ) -> Result<Self> {
         Ok(Self {
-            bar_radius: ensure_non_negative("r_j", bar_radius)?,
-            platform_bar_radius: ensure_non_negative("r_p", platform_bar_radius)?,
-            density: ensure_positive("d", density)?,
-            slider_mass: ensure_non_negative("m_s", slider_mass)?,
+            bar_radius: pkm_kinematics::ensure_length_or_zero("r_j", bar_radius)?,
+            platform_bar_radius: pkm_kinematics::ensure_length_or_zero("r_p", platform_bar_radius)?,
+            density: pkm_kinematics::ensure_density("d", density)?,
+            slider_mass: pkm_kinematics::ensure_mass("m_s", slider_mass)?,
         })
     }
 

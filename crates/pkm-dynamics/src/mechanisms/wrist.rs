@@ -25,6 +25,7 @@ const TABLE_3_6_INERTIA_UNIT: f64 = 1e-9;
 /// [`WristBody::axes`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct WristLink {
     /// Mass `m` (kg).
     pub mass: f64,
@@ -38,6 +39,7 @@ pub struct WristLink {
 /// (Table 3.7), whose rotors turn at `eta_k` times the joint rate.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct WristDynamicsParams {
     /// Proximal I (turns about `e_1`, frame `(e_1, e_3, e_1 x e_3)`).
     pub proximal_1: WristLink,

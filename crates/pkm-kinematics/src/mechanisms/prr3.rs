@@ -82,6 +82,7 @@ pub struct Prr3 {
 /// The defining parameters of a [`Prr3`] (its serialized form).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct Prr3Params {
     /// Base circumradius `R = |OA_i|` (m).
     pub base_radius: f64,

@@ -1,10 +1,11 @@
 //! Geometric paths parameterized by arc length: lines, circular arcs and their chains.
 
 use crate::ParameterError;
-use crate::checked::deserialize_through;
+use crate::deserialize_through;
 use nalgebra::Vector3;
 
 use crate::error::{KinematicsError, Result, ensure_finite, ensure_positive};
+use crate::parameter::{ensure_angle, ensure_length};
 
 /// Relative tolerance (on the path's size) within which consecutive segments must meet.
 const JOIN_TOLERANCE: f64 = 1e-9;
@@ -61,7 +62,10 @@ impl CircularArc {
     ///
     /// # Errors
     /// [`KinematicsError::NonFinite`] on non-finite input, [`KinematicsError::Parameter`]
-    /// for a non-positive radius or sweep, or when `u` and `w` do not span a plane.
+    /// for a radius outside [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M), a
+    /// non-positive sweep, angles outside
+    /// [`ANGLE_DOMAIN_RAD`](crate::parameter::ANGLE_DOMAIN_RAD), or when `u` and `w` do not
+    /// span a plane.
     pub fn new(
         centre: Vector3<f64>,
         radius: f64,
@@ -73,9 +77,9 @@ impl CircularArc {
         ensure_finite("arc centre", centre.as_slice())?;
         ensure_finite("arc axis u", u.as_slice())?;
         ensure_finite("arc axis w", w.as_slice())?;
-        ensure_finite("arc start angle", &[start_angle])?;
-        let radius = ensure_positive("R", radius)?;
-        let sweep = ensure_positive("arc sweep", sweep)?;
+        ensure_angle("arc start angle", start_angle)?;
+        let radius = ensure_length("R", radius)?;
+        let sweep = ensure_angle("arc sweep", ensure_positive("arc sweep", sweep)?)?;
         let degenerate = |name| {
             KinematicsError::Parameter(ParameterError {
                 name,
@@ -366,10 +370,11 @@ impl Path {
     /// `Z_p` (the thesis does not say where its path starts; the choice only shifts time).
     ///
     /// # Errors
-    /// [`KinematicsError::Parameter`] for a non-positive side.
+    /// [`KinematicsError::Parameter`] for a side outside
+    /// [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M).
     pub fn rectangle(length: f64, width: f64) -> Result<Self> {
-        let hl = 0.5 * ensure_positive("L", length)?;
-        let hw = 0.5 * ensure_positive("W", width)?;
+        let hl = 0.5 * ensure_length("L", length)?;
+        let hw = 0.5 * ensure_length("W", width)?;
         Self::polyline(&[
             Vector3::new(-hl, -hw, 0.0),
             Vector3::new(hl, -hw, 0.0),

@@ -1,6 +1,7 @@
 //! Speed profiles along a path: the time law `s(t)` of the arc length.
 
 use crate::error::{KinematicsError, Result, ensure_finite, ensure_positive};
+use crate::parameter::{ensure_acceleration, ensure_speed};
 
 /// How fast a path of given length is traversed.
 ///
@@ -175,29 +176,33 @@ impl SpeedProfile {
         Ok(profile)
     }
 
-    /// Checks that every bound is finite and positive.
+    /// Checks that every bound is finite and positive, speeds within
+    /// [`SPEED_DOMAIN`](crate::parameter::SPEED_DOMAIN) and accelerations within
+    /// [`ACCELERATION_DOMAIN`](crate::parameter::ACCELERATION_DOMAIN).
     ///
     /// # Errors
     /// [`KinematicsError::Parameter`] naming the offending bound.
     pub fn validate(&self) -> Result<()> {
+        let acceleration =
+            |a| -> Result<f64> { Ok(ensure_acceleration("a_max", ensure_positive("a_max", a)?)?) };
         match *self {
             Self::Constant { speed } => {
-                ensure_positive("V_p", speed)?;
+                ensure_speed("V_p", speed)?;
             }
             Self::Trapezoidal {
                 max_speed,
                 max_acceleration,
             } => {
-                ensure_positive("v_max", max_speed)?;
-                ensure_positive("a_max", max_acceleration)?;
+                ensure_speed("v_max", max_speed)?;
+                acceleration(max_acceleration)?;
             }
             Self::JerkLimited {
                 max_speed,
                 max_acceleration,
                 max_jerk,
             } => {
-                ensure_positive("v_max", max_speed)?;
-                ensure_positive("a_max", max_acceleration)?;
+                ensure_speed("v_max", max_speed)?;
+                acceleration(max_acceleration)?;
                 ensure_positive("j_max", max_jerk)?;
             }
         }

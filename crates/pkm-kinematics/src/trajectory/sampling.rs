@@ -274,6 +274,7 @@ fn check_sample_budget(estimate: f64, limit: usize) -> Result<()> {
             what: "trajectory samples",
             estimate,
             limit,
+            raise: "`Trajectory::sample_every_within`",
         })
     }
 }

@@ -1,6 +1,6 @@
 //! The test trajectories I and II of thesis sec. 3.2 (eqs. 3.1-3.5, erratum 2).
 
-use crate::checked::deserialize_through;
+use crate::deserialize_through;
 use std::f64::consts::{FRAC_PI_6, PI, TAU};
 
 use nalgebra::Vector3;
@@ -9,7 +9,8 @@ use super::path::Path;
 use super::profile::SpeedProfile;
 use super::sampling::{CartesianState, Trajectory};
 use super::tool::{ToolState, ToolTrajectory};
-use crate::error::{Result, ensure_finite, ensure_positive};
+use crate::error::{Result, ensure_finite};
+use crate::parameter::{ensure_angle, ensure_length, ensure_speed};
 
 /// Angle `psi` (rad) swept at constant speed `V_p` on a circle of radius `R`:
 /// `psi = V_p t / R` (eq. 3.3 inverted), clamped to `[0, sweep]`.
@@ -92,12 +93,12 @@ impl TrajectoryI {
     /// non-positive radius or speed.
     pub fn new(centre: Vector3<f64>, radius: f64, phi: f64, speed: f64) -> Result<Self> {
         ensure_finite("path centre dr", centre.as_slice())?;
-        ensure_finite("phi", &[phi])?;
+        ensure_angle("phi", phi)?;
         Ok(Self {
             centre,
-            radius: ensure_positive("R", radius)?,
+            radius: ensure_length("R", radius)?,
             phi,
-            speed: ensure_positive("V_p", speed)?,
+            speed: ensure_speed("V_p", speed)?,
             delta_start: FRAC_PI_6,
             delta_end: 5.0 * FRAC_PI_6,
         })
@@ -205,12 +206,12 @@ impl TrajectoryII {
     /// non-positive radius or speed.
     pub fn new(centre: Vector3<f64>, radius: f64, gamma: f64, speed: f64) -> Result<Self> {
         ensure_finite("path centre dr", centre.as_slice())?;
-        ensure_finite("gamma", &[gamma])?;
+        ensure_angle("gamma", gamma)?;
         Ok(Self {
             centre,
-            radius: ensure_positive("R", radius)?,
+            radius: ensure_length("R", radius)?,
             gamma,
-            speed: ensure_positive("V_p", speed)?,
+            speed: ensure_speed("V_p", speed)?,
         })
     }
 

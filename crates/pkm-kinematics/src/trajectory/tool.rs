@@ -1,6 +1,6 @@
 //! Tool trajectories: a tool-tip motion together with the tool direction, for 5-axis tasks.
 
-use crate::checked::deserialize_through;
+use crate::deserialize_through;
 use nalgebra::Vector3;
 
 use super::sampling::{CartesianState, MAX_SAMPLES, Trajectory, sample_times, times_every};

@@ -8,11 +8,10 @@ use std::f64::consts::FRAC_PI_4;
 
 use nalgebra::Vector3;
 
-use crate::error::{
-    KinematicsError, Result, Singularity, ensure_finite, ensure_non_negative, ensure_positive,
-};
+use crate::error::{KinematicsError, Result, Singularity, ensure_finite};
 use crate::linalg::{Matrix, Vector};
 use crate::mechanism::{CoordinateKind, Jacobians, JointLimits, Mechanism, WorkingMode};
+use crate::parameter::{ensure_angle, ensure_length, ensure_length_or_zero};
 
 pub use leg::{ElementJacobians, ElementMotion, LegElement, LegKinematics};
 
@@ -23,6 +22,7 @@ const EDGE_PER_LENGTH: f64 = 0.235_702_260_395_515_8 + 0.408_248_290_463_863;
 /// positions of the leg elements; it does not change the kinematics (3.19).
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct LegGeometry {
     /// Foot length `L_f` (m), >= 0.
     pub foot_length: f64,
@@ -49,9 +49,10 @@ impl LegGeometry {
             ("d", self.parallelogram_width),
             ("e", self.platform_offset),
         ] {
-            ensure_non_negative(name, value)?;
+            ensure_length_or_zero(name, value)?;
         }
-        ensure_finite("lambda", &[self.foot_angle])
+        ensure_angle("lambda", self.foot_angle)?;
+        Ok(())
     }
 }
 
@@ -156,6 +157,7 @@ pub struct Orthoglide {
 /// validates them as [`Orthoglide::new`] and [`Orthoglide::with_joint_limits`] do.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct OrthoglideParams {
     /// Link (parallelogram) length `L = L_b` (m), > 0.
     pub link_length: f64,
@@ -188,9 +190,12 @@ impl Orthoglide {
     /// the joint bounds (3.20), `0 <= rho_i <= 2 L`.
     ///
     /// # Errors
-    /// [`KinematicsError::Parameter`] for a non-positive length or an invalid leg.
+    /// [`KinematicsError::Parameter`] for a length outside
+    /// [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M), or an invalid leg (a length
+    /// that is neither 0 nor in that domain, an angle outside
+    /// [`ANGLE_DOMAIN_RAD`](crate::parameter::ANGLE_DOMAIN_RAD)).
     pub fn new(link_length: f64, leg: LegGeometry) -> Result<Self> {
-        let link_length = ensure_positive("L", link_length)?;
+        let link_length = ensure_length("L", link_length)?;
         leg.validate()?;
         Ok(Self {
             link_length,
@@ -210,7 +215,7 @@ impl Orthoglide {
     /// As [`Orthoglide::new`].
     pub fn from_workspace(l_workspace: f64, leg: LegGeometry) -> Result<Self> {
         Self::new(
-            ensure_positive("L_workspace", l_workspace)? / EDGE_PER_LENGTH,
+            ensure_length("L_workspace", l_workspace)? / EDGE_PER_LENGTH,
             leg,
         )
     }

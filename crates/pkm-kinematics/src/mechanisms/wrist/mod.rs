@@ -23,6 +23,7 @@ use pan_tilt::{direction_jacobian, normalized};
 /// serialized form.
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
 pub struct SphericalWristParams {
     /// `alpha_0`: angle between the two actuated axes `e_1` and `e_2` (base link).
     pub alpha_0: f64,
