@@ -3,7 +3,10 @@
 use nalgebra::{Isometry3, Matrix3, SymmetricEigen, Vector3};
 use pkm_kinematics::ParameterError;
 
-use crate::error::{DynamicsError, Result, ensure_finite, ensure_non_negative, ensure_positive};
+use crate::error::{
+    DynamicsError, Result, ensure_finite, ensure_finite_result, ensure_non_negative,
+    ensure_positive,
+};
 
 /// Relative tolerance of the symmetry, positivity and triangle-inequality checks, as a fraction
 /// of the largest principal moment (CAD exports round their last digits).
@@ -56,7 +59,9 @@ impl RigidBody {
     /// [`DynamicsError::Parameter`] for a negative or non-finite mass,
     /// [`DynamicsError::NonFinite`] for a non-finite centre of mass or inertia entry,
     /// [`DynamicsError::InertiaNotSymmetric`], [`DynamicsError::InertiaNotPositive`] and
-    /// [`DynamicsError::TriangleInequality`] for a non-physical inertia tensor.
+    /// [`DynamicsError::TriangleInequality`] for a non-physical inertia tensor,
+    /// [`DynamicsError::Overflow`] when its principal moments overflow (entries near
+    /// `f64::MAX`).
     pub fn new(mass: f64, centre_of_mass: Vector3<f64>, inertia: Matrix3<f64>) -> Result<Self> {
         ensure_non_negative("mass", mass)?;
         ensure_finite("centre of mass", centre_of_mass.as_slice())?;
@@ -75,8 +80,10 @@ impl RigidBody {
                 }
             }
         }
-        let symmetric = (inertia + inertia.transpose()) * 0.5;
+        // halved before the sum, which overflows for entries near f64::MAX
+        let symmetric = inertia * 0.5 + inertia.transpose() * 0.5;
         let moments = principal_moments(&symmetric);
+        ensure_finite_result("principal moments of inertia", &moments)?;
         let tol = INERTIA_TOLERANCE * moments[2].abs().max(scale);
         if moments[0] < -tol {
             return Err(DynamicsError::InertiaNotPositive { moment: moments[0] });

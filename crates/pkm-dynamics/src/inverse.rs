@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 use pkm_kinematics::{Matrix, Mechanism, Vector};
 
-use crate::error::{DynamicsError, Result};
+use crate::error::{DynamicsError, Result, ensure_finite_result};
 use crate::kinematics::{BodyKinematics, BodyMotion};
 use crate::load::{ExternalWrench, Gravity};
 use crate::state::MotionState;
@@ -43,6 +43,28 @@ impl<const N: usize> DynamicsSample<N> {
             shaking_force: Vector3::zeros(),
             linear_momentum: Vector3::zeros(),
         }
+    }
+
+    /// The sample if every term is finite: a finite state whose velocities or masses are so
+    /// large that a term overflows gives an error naming the term.
+    ///
+    /// # Errors
+    /// [`DynamicsError::Overflow`](crate::DynamicsError::Overflow) naming the first
+    /// non-finite term.
+    pub(crate) fn checked(self) -> Result<Self> {
+        ensure_finite_result("actuator forces", self.actuator_forces.as_slice())?;
+        ensure_finite_result(
+            "energies and powers",
+            &[
+                self.kinetic_energy,
+                self.potential_energy,
+                self.energy_rate,
+                self.external_power,
+            ],
+        )?;
+        ensure_finite_result("shaking force", self.shaking_force.as_slice())?;
+        ensure_finite_result("linear momentum", self.linear_momentum.as_slice())?;
+        Ok(self)
     }
 
     /// Actuator power `tau . qdot` (W) at `state`: by the power balance it equals
@@ -137,6 +159,7 @@ pub trait InverseDynamics<const N: usize>: BodyKinematics<N> {
             mass += jc.transpose() * jc * body.mass()
                 + jw.transpose() * motion.world_inertia(body) * jw;
         })?;
+        ensure_finite_result("joint mass matrix", mass.as_slice())?;
         Ok(mass)
     }
 
@@ -221,5 +244,5 @@ pub fn virtual_work<const N: usize, D: InverseDynamics<N> + ?Sized>(
             apply_wrench(&mut sample, motion, wrench);
         }
     })?;
-    Ok(sample)
+    sample.checked()
 }

@@ -37,6 +37,19 @@ pub enum KinematicsError {
         /// The value (NaN or +-inf).
         value: f64,
     },
+    /// A result is NaN or infinite although every input was finite: the inputs are so large
+    /// (or a Jacobian so close to singular) that the computation overflows `f64`. `what`
+    /// names the quantity (e.g. `"joint rates"`); scale the inputs down or stay further from
+    /// the singularity.
+    #[error("{what}[{index}] = {value}: the computation overflows (finite inputs too large)")]
+    Overflow {
+        /// Which result (e.g. `"joint rates"`, `"Jacobian A"`).
+        what: &'static str,
+        /// Component index.
+        index: usize,
+        /// The value (NaN or +-inf).
+        value: f64,
+    },
     /// The pose cannot be reached by leg `leg`: its loop closure has no real solution.
     ///
     /// `deficit` measures by how much: for a leg closed by a link of length `L`, it is the
@@ -197,14 +210,29 @@ pub type Result<T, E = KinematicsError> = std::result::Result<T, E>;
 /// # Errors
 /// [`KinematicsError::NonFinite`] naming the first offending component.
 pub fn ensure_finite(what: &'static str, v: &[f64]) -> Result<()> {
-    match v.iter().position(|c| !c.is_finite()) {
-        Some(index) => Err(KinematicsError::NonFinite {
-            what,
-            index,
-            value: v[index],
-        }),
+    match first_non_finite(v) {
+        Some((index, value)) => Err(KinematicsError::NonFinite { what, index, value }),
         None => Ok(()),
     }
+}
+
+/// Checks that every component of the result `v` is finite.
+///
+/// # Errors
+/// [`KinematicsError::Overflow`] naming `what` and the first offending component.
+pub fn ensure_finite_result(what: &'static str, v: &[f64]) -> Result<()> {
+    match first_non_finite(v) {
+        Some((index, value)) => Err(KinematicsError::Overflow { what, index, value }),
+        None => Ok(()),
+    }
+}
+
+/// The index and value of the first component of `v` that is NaN or infinite (the check
+/// behind [`ensure_finite`] and [`ensure_finite_result`], for the error types of other
+/// crates).
+#[must_use]
+pub fn first_non_finite(v: &[f64]) -> Option<(usize, f64)> {
+    v.iter().copied().enumerate().find(|(_, c)| !c.is_finite())
 }
 
 /// The unit vector along `v` (any non-zero length), as `what` (e.g. `"tool direction"`).

@@ -1,6 +1,6 @@
 //! The [`Mechanism`] trait: what every non-redundant mechanism provides.
 
-use crate::error::{KinematicsError, Result, Singularity, ensure_finite};
+use crate::error::{KinematicsError, Result, Singularity, ensure_finite, ensure_finite_result};
 use crate::indices::inverse_condition_number;
 use crate::linalg::{Matrix, Vector, solve};
 
@@ -247,14 +247,17 @@ pub trait Mechanism<const N: usize>: Send + Sync {
     /// Joint rates `qdot = J xdot` (eq. 2.29).
     ///
     /// # Errors
-    /// Those of [`jacobian`](Self::jacobian).
+    /// Those of [`jacobian`](Self::jacobian); [`KinematicsError::Overflow`] when finite but
+    /// huge velocities give non-finite rates.
     fn joint_rates(&self, x: &Vector<N>, q: &Vector<N>, xdot: &Vector<N>) -> Result<Vector<N>> {
         ensure_finite("operational velocity", xdot.as_slice())?;
         let jac = self.jacobians(x, q)?;
-        solve(&jac.b, &(jac.a * xdot)).ok_or_else(|| KinematicsError::Singular {
+        let qdot = solve(&jac.b, &(jac.a * xdot)).ok_or_else(|| KinematicsError::Singular {
             kind: Singularity::Serial,
             inverse_condition: inverse_condition_number(&jac.b),
-        })
+        })?;
+        ensure_finite_result("joint rates", qdot.as_slice())?;
+        Ok(qdot)
     }
 
     /// Joint accelerations for the operational acceleration `xddot`: the joint rates by
@@ -288,7 +291,8 @@ pub trait Mechanism<const N: usize>: Send + Sync {
     /// [`joint_accelerations`](Self::joint_accelerations)).
     ///
     /// # Errors
-    /// [`KinematicsError::NonFinite`] and [`KinematicsError::Singular`] (serial).
+    /// [`KinematicsError::NonFinite`], [`KinematicsError::Singular`] (serial) and
+    /// [`KinematicsError::Overflow`] (non-finite accelerations from finite inputs).
     fn joint_accelerations_at_rates(
         &self,
         x: &Vector<N>,
@@ -314,10 +318,12 @@ pub trait Mechanism<const N: usize>: Send + Sync {
             let b_dot = (plus.b - minus.b) / (2.0 * h);
             rhs += a_dot * xdot - b_dot * qdot;
         }
-        solve(&jac.b, &rhs).ok_or_else(|| KinematicsError::Singular {
+        let qddot = solve(&jac.b, &rhs).ok_or_else(|| KinematicsError::Singular {
             kind: Singularity::Serial,
             inverse_condition: inverse_condition_number(&jac.b),
-        })
+        })?;
+        ensure_finite_result("joint accelerations", qddot.as_slice())?;
+        Ok(qddot)
     }
 
     /// Forward kinematics by Newton's method on the loop closure, from the initial guess

@@ -192,6 +192,19 @@ pub fn correlation_matrix<T: AsRef<[f64]>>(rows: &[T]) -> Result<Vec<Vec<f64>>> 
             out[b][a] = v;
         }
     }
+    // columns of values near f64::MAX overflow their variances
+    if let Some((index, &value)) = out
+        .iter()
+        .flatten()
+        .enumerate()
+        .find(|(_, v)| !v.is_finite())
+    {
+        return Err(MooError::Overflow {
+            what: "correlation matrix",
+            index,
+            value,
+        });
+    }
     Ok(out)
 }
 

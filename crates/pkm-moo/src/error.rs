@@ -52,6 +52,18 @@ pub enum MooError {
         /// The value.
         value: f64,
     },
+    /// A result is NaN or infinite although every input was finite: the inputs are so large
+    /// that the computation overflows `f64`. `what` names the quantity (e.g. `"indicator value"`);
+    /// scale the inputs down.
+    #[error("{what}[{index}] = {value}: the computation overflows (finite inputs too large)")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
+        /// Index of the first non-finite component.
+        index: usize,
+        /// The value (NaN or +-inf).
+        value: f64,
+    },
     /// An input set is empty where at least one element is required.
     #[error("empty input: {what}")]
     Empty {

@@ -3,7 +3,7 @@
 use crate::ball_screw::BallScrew;
 use crate::duty_cycle::DutyCycle;
 use crate::electric::{EnergyBreakdown, energy_unchecked};
-use crate::error::{Result, ensure_finite, ensure_non_negative};
+use crate::error::{Result, ensure_finite, ensure_finite_result, ensure_non_negative};
 use crate::motor::Motor;
 use crate::transmission::Transmission;
 
@@ -363,7 +363,18 @@ impl MotorMap {
             "motor_state input (velocity, acceleration, force)",
             &[xdot, xddot, force],
         )?;
-        Ok(self.state(xdot, xddot, force))
+        let state = self.state(xdot, xddot, force);
+        // finite but huge motions overflow the motor side
+        ensure_finite_result(
+            "motor state (speed, acceleration, torque, force)",
+            &[
+                state.speed,
+                state.acceleration,
+                state.torque,
+                state.actuator_force,
+            ],
+        )?;
+        Ok(state)
     }
 
     /// The map for inputs known to be finite.

@@ -33,6 +33,18 @@ pub enum MotorsError {
         /// The value (NaN or +-inf).
         value: f64,
     },
+    /// A result is NaN or infinite although every input was finite: the inputs are so large
+    /// that the computation overflows `f64`. `what` names the quantity (e.g. `"RMS torque"`);
+    /// scale the inputs down.
+    #[error("{what}[{index}] = {value}: the computation overflows (finite inputs too large)")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
+        /// Index of the first non-finite component.
+        index: usize,
+        /// The value (NaN or +-inf).
+        value: f64,
+    },
     /// Two series that must have one sample per time instant differ in length.
     #[error("series `{what}` has {found} samples, expected {expected} (one per time instant)")]
     LengthMismatch {
@@ -202,6 +214,21 @@ pub fn ensure_efficiency(name: &'static str, value: f64) -> Result<f64> {
 pub fn ensure_finite(what: &'static str, v: &[f64]) -> Result<()> {
     match v.iter().position(|c| !c.is_finite()) {
         Some(index) => Err(MotorsError::NonFinite {
+            what,
+            index,
+            value: v[index],
+        }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that every component of the result `v` is finite.
+///
+/// # Errors
+/// [`MotorsError::Overflow`] naming `what` and the first offending component.
+pub fn ensure_finite_result(what: &'static str, v: &[f64]) -> Result<()> {
+    match v.iter().position(|c| !c.is_finite()) {
+        Some(index) => Err(MotorsError::Overflow {
             what,
             index,
             value: v[index],

@@ -1,7 +1,7 @@
 //! Payload margin: how peak power grows with extra platform mass and how much mass a motor can
 //! still carry (sec. 3.4.4, Tables 3.17-3.18).
 
-use crate::error::{MotorsError, Result, ensure_finite, ensure_positive};
+use crate::error::{MotorsError, Result, ensure_finite, ensure_finite_result, ensure_positive};
 
 /// Power growth of one actuator with the platform mass and the mass it can still carry.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -25,7 +25,8 @@ pub struct PayloadMargin {
 ///
 /// # Errors
 /// [`MotorsError::LengthMismatch`], [`MotorsError::TooFewSamples`] (fewer than two masses),
-/// [`MotorsError::NonFinite`], or [`MotorsError::InvalidParameter`] when all masses are equal.
+/// [`MotorsError::NonFinite`], [`MotorsError::InvalidParameter`] when all masses are equal,
+/// or [`MotorsError::Overflow`] when the slope overflows.
 pub fn power_growth_rate(mass: &[f64], power: &[f64]) -> Result<f64> {
     let n = mass.len();
     if power.len() != n {
@@ -59,7 +60,10 @@ pub fn power_growth_rate(mass: &[f64], power: &[f64]) -> Result<f64> {
         .zip(power)
         .map(|(m, p)| (m - mm) * (p - pm))
         .sum();
-    Ok(sxy / sxx)
+    // masses or powers near f64::MAX overflow the sums
+    let rate = sxy / sxx;
+    ensure_finite_result("power growth rate", &[rate])?;
+    Ok(rate)
 }
 
 /// Payload margin of a motor of rated power `rated_power` (W) from its peak powers `power`

@@ -7,7 +7,7 @@
 
 use crate::drive::{Actuator, DriveChain, InertiaReflection, MotorDemand};
 use crate::duty_cycle::DutyCycle;
-use crate::error::{MotorsError, Result, ensure_positive};
+use crate::error::{MotorsError, Result, ensure_finite_result, ensure_positive};
 use crate::motor::Motor;
 use crate::transmission::Transmission;
 
@@ -44,6 +44,20 @@ impl Check {
         Check::RmsTorque,
         Check::PeakPower,
     ];
+
+    /// The quantity the check compares, as an error names it.
+    #[must_use]
+    pub fn quantity(self) -> &'static str {
+        match self {
+            Self::ReflectedInertia => "reflected inertia",
+            Self::DirectInertia => "load inertia",
+            Self::OutputSpeed => "output speed",
+            Self::MaxSpeed => "peak motor speed",
+            Self::PeakTorque => "peak motor torque",
+            Self::RmsTorque => "RMS motor torque",
+            Self::PeakPower => "peak motor power",
+        }
+    }
 }
 
 /// Settings of the sizing checks.
@@ -178,7 +192,8 @@ fn rms(t: &[f64], v: &[f64]) -> f64 {
 ///
 /// # Errors
 /// [`MotorsError::Empty`] without duty cycles; [`MotorsError::InvalidParameter`] for an
-/// inertia factor or required speed that is not finite and > 0.
+/// inertia factor or required speed that is not finite and > 0; [`MotorsError::Overflow`]
+/// naming the check whose demand or margin overflows.
 pub fn size(
     label: &str,
     chain: &DriveChain,
@@ -236,7 +251,11 @@ pub fn size(
                 result(check, v, motor.rated_power(), i)
             }
         })
-        .collect();
+        .collect::<Vec<CheckResult>>();
+    // a finite duty cycle of huge forces or speeds can overflow a demand
+    for c in &checks {
+        ensure_finite_result(c.check.quantity(), &[c.demand, c.margin])?;
+    }
     Ok(CandidateReport {
         label: label.to_owned(),
         checks,

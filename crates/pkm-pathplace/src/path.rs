@@ -1,8 +1,8 @@
 //! The path to place, sampled in its own frame `F_p` (sec. 4.2.1, step 4 of sec. 4.2.4.2).
 
 use nalgebra::Vector3;
-use pkm_kinematics::ParameterError;
-use pkm_kinematics::trajectory::{CartesianState, Path, SpeedProfile, Trajectory};
+use pkm_kinematics::trajectory::{CartesianState, MAX_SAMPLES, Path, SpeedProfile, Trajectory};
+use pkm_kinematics::{KinematicsError, ParameterError};
 
 use crate::error::{PathPlaceError, Result, ensure_positive};
 
@@ -55,11 +55,23 @@ impl PathSamples {
     /// (s): the zero-speed path whose electric energy is the holding energy.
     ///
     /// # Errors
-    /// [`PathPlaceError::Parameter`] for a non-positive duration or step.
+    /// [`PathPlaceError::Parameter`] for a non-positive duration or step,
+    /// [`PathPlaceError::Kinematics`] ([`KinematicsError::OverBudget`]) for more than
+    /// [`MAX_SAMPLES`] samples.
     pub fn hold(point: Vector3<f64>, duration: f64, step: f64) -> Result<Self> {
         ensure_positive("duration", duration)?;
         ensure_positive("step", step)?;
-        let intervals = (duration / step).ceil().max(1.0) as usize;
+        let intervals = (duration / step).ceil().max(1.0);
+        // the samples are counted before they are allocated (a huge count was a panic)
+        if intervals >= MAX_SAMPLES as f64 {
+            return Err(KinematicsError::OverBudget {
+                what: "path samples",
+                estimate: intervals + 1.0,
+                limit: MAX_SAMPLES,
+            }
+            .into());
+        }
+        let intervals = intervals as usize;
         Self::new(
             (0..=intervals)
                 .map(|k| CartesianState {

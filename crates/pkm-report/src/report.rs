@@ -215,11 +215,12 @@ pub fn markdown_table<S: AsRef<str>>(header: &[&str], rows: &[Vec<S>]) -> String
 /// (`"n/a"` when the thesis value is zero or a value is not finite).
 #[must_use]
 pub fn relative_difference(ours: f64, thesis: f64) -> String {
-    let d = (ours - thesis) / thesis.abs();
-    if thesis == 0.0 || !d.is_finite() {
+    // the percentage, not only the ratio, must be finite (a ratio near f64::MAX overflows)
+    let percent = 100.0 * ((ours - thesis) / thesis.abs());
+    if thesis == 0.0 || !percent.is_finite() {
         "n/a".to_owned()
     } else {
-        format!("{:+.1} %", 100.0 * d)
+        format!("{percent:+.1} %")
     }
 }
 

@@ -81,22 +81,31 @@ fn range(values: impl Iterator<Item = f64>) -> [f64; 2] {
     if hi - lo <= f64::EPSILON * hi.abs().max(1.0) {
         return [lo - 0.5, hi + 0.5];
     }
-    let pad = 0.05 * (hi - lo);
-    [lo - pad, hi + pad]
+    // halves, so that the span of data near +-f64::MAX does not overflow (the same numbers
+    // otherwise: halving is exact)
+    let pad = 0.1 * (hi * 0.5 - lo * 0.5);
+    [(lo - pad).max(f64::MIN), (hi + pad).min(f64::MAX)]
 }
 
 /// About `count` "nice" tick values in `[lo, hi]`.
 fn ticks_about(lo: f64, hi: f64, count: f64) -> Vec<f64> {
-    let raw = (hi - lo) / count;
+    let raw = (hi * 0.5 - lo * 0.5) / count * 2.0;
     let mag = 10f64.powf(raw.log10().floor());
     let step = [1.0, 2.0, 5.0, 10.0]
         .iter()
         .map(|m| m * mag)
         .find(|s| *s >= raw)
         .unwrap_or(10.0 * mag);
-    let first = (lo / step).ceil() as i64;
-    let last = (hi / step).floor() as i64;
-    (first..=last).map(|k| k as f64 * step).collect()
+    let (first, last) = ((lo / step).ceil(), (hi / step).floor());
+    // a span so narrow that its step underflows (a grid spaced 1e-320 apart) has no ticks
+    // (it gave an endless list: 0 for every i64)
+    if !(step > 0.0 && step.is_finite() && last - first <= 4.0 * count) {
+        return Vec::new();
+    }
+    (first as i64..=last as i64)
+        .map(|k| k as f64 * step)
+        .filter(|t| t.is_finite())
+        .collect()
 }
 
 /// Tick values of a frame: their font size (px) and about how many per axis.
@@ -130,9 +139,11 @@ struct Frame {
 
 impl Frame {
     fn px(&self, p: [f64; 2]) -> (f64, f64) {
+        // in halves, as `range`: the span of a frame may be as wide as f64 allows
+        let along = |v: f64, r: [f64; 2]| (v * 0.5 - r[0] * 0.5) / (r[1] * 0.5 - r[0] * 0.5);
         (
-            self.left + (p[0] - self.xr[0]) / (self.xr[1] - self.xr[0]) * self.width,
-            self.top + self.height - (p[1] - self.yr[0]) / (self.yr[1] - self.yr[0]) * self.height,
+            self.left + along(p[0], self.xr) * self.width,
+            self.top + self.height - along(p[1], self.yr) * self.height,
         )
     }
 
@@ -565,7 +576,7 @@ impl HeatMap {
     pub fn to_svg(&self, width: f64, height: f64) -> String {
         let (xe, ye) = (cell_edges(&self.xs), cell_edges(&self.ys));
         let span = |e: &[f64]| match (e.first(), e.last()) {
-            (Some(&a), Some(&b)) if b > a => [a, b],
+            (Some(&a), Some(&b)) if b > a && (b - a).is_finite() => [a, b],
             _ => [0.0, 1.0],
         };
         let finite = (0..self.ys.len())
@@ -591,6 +602,10 @@ impl HeatMap {
                 let (x0, y1) = frame.px([xe[i], ye[j]]);
                 let (x1, y0) = frame.px([xe[i + 1], ye[j + 1]]);
                 let (w, h) = (x1 - x0, y1 - y0);
+                if ![x0, x1, y0, y1, w, h].iter().all(|v| v.is_finite()) {
+                    // a cell at a non-finite grid coordinate cannot be drawn
+                    continue;
+                }
                 match self.value(i, j) {
                     Some(v) => {
                         let _ = write!(
@@ -619,8 +634,13 @@ impl HeatMap {
 
     /// The rounded legend values of the colour bar for the value range `range`.
     fn legend_values(range: [f64; 2]) -> Option<[String; 2]> {
-        (range[0].is_finite() && range[1].is_finite())
-            .then(|| range.map(|v| fmt_tick((v * 1e4).round() / 1e4)))
+        (range[0].is_finite() && range[1].is_finite()).then(|| {
+            range.map(|v| {
+                // rounded to 4 decimals, unless that overflows (|v| near f64::MAX)
+                let rounded = (v * 1e4).round() / 1e4;
+                fmt_tick(if rounded.is_finite() { rounded } else { v })
+            })
+        })
     }
 
     /// Offset (px) from the right of the frame to the turned value label: past the colour bar

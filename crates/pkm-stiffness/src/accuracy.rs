@@ -8,7 +8,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
-use crate::error::{Result, StiffnessError, ensure_finite, ensure_positive};
+use crate::error::{Result, StiffnessError, ensure_finite, ensure_finite_result, ensure_positive};
 use crate::vjm::smallest_relative_eigenvalue;
 
 /// `C = K^-1` by Cholesky factorization.
@@ -27,10 +27,13 @@ fn compliance(k: &Matrix6<f64>) -> Result<Matrix6<f64>> {
 ///
 /// # Errors
 /// [`StiffnessError::NotPositiveDefinite`] if `K` is singular (a singular posture);
-/// [`StiffnessError::NonFinite`] for non-finite inputs.
+/// [`StiffnessError::NonFinite`] for non-finite inputs; [`StiffnessError::Overflow`] when
+/// a stiffness of extreme scale makes the deflection overflow.
 pub fn deflection(k: &Matrix6<f64>, wrench: &Vector6<f64>) -> Result<Vector6<f64>> {
     ensure_finite("wrench", wrench.as_slice())?;
-    Ok(compliance(k)? * wrench)
+    let d = compliance(k)? * wrench;
+    ensure_finite_result("deflection", d.as_slice())?;
+    Ok(d)
 }
 
 /// The pose-wise stiffness indices of a planar manipulator used in (2.52)-(2.54).
@@ -63,11 +66,17 @@ pub fn planar_stiffness(k: &Matrix6<f64>) -> Result<PlanarStiffness> {
     })?;
     let [y0, y1, y2, y5] = [0, 1, 2, 5].map(|j| inverse_column(&l, j));
     let dot = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).map(|(u, v)| u * v).sum::<f64>();
-    Ok(PlanarStiffness::from_compliances(
+    let indices = PlanarStiffness::from_compliances(
         [dot(&y0, &y0), dot(&y0, &y1), dot(&y1, &y1)],
         dot(&y2, &y2),
         dot(&y5, &y5),
-    ))
+    );
+    // a positive definite K of extreme scale can still overflow its compliances
+    ensure_finite_result(
+        "planar stiffness",
+        &[indices.k_xy_min, indices.k_z, indices.k_phi_z],
+    )?;
+    Ok(indices)
 }
 
 impl PlanarStiffness {

@@ -26,6 +26,18 @@ pub enum StiffnessError {
         /// The value.
         value: f64,
     },
+    /// A result is NaN or infinite although every input was finite: the inputs are so large
+    /// that the computation overflows `f64`. `what` names the quantity (e.g. `"planar stiffness"`);
+    /// scale the inputs down.
+    #[error("{what}[{index}] = {value}: the computation overflows (finite inputs too large)")]
+    Overflow {
+        /// Which result.
+        what: &'static str,
+        /// Index of the first non-finite component.
+        index: usize,
+        /// The value (NaN or +-inf).
+        value: f64,
+    },
     /// Two inputs that must have matching sizes do not.
     #[error("dimension mismatch in {what}: expected {expected}, got {found}")]
     DimensionMismatch {
@@ -93,6 +105,17 @@ pub(crate) fn ensure_finite(what: &'static str, v: &[f64]) -> Result<()> {
             index,
             value: v[index],
         }),
+        None => Ok(()),
+    }
+}
+
+/// Checks that every component of the result `v` is finite.
+///
+/// # Errors
+/// [`StiffnessError::Overflow`] naming `what` and the first offending component.
+pub(crate) fn ensure_finite_result(what: &'static str, v: &[f64]) -> Result<()> {
+    match pkm_kinematics::error::first_non_finite(v) {
+        Some((index, value)) => Err(StiffnessError::Overflow { what, index, value }),
         None => Ok(()),
     }
 }

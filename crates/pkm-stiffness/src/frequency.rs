@@ -4,7 +4,7 @@
 use nalgebra::{DMatrix, DVector, Dim, Matrix, Storage, SymmetricEigen};
 use pkm_kinematics::ParameterError;
 
-use crate::error::{Result, StiffnessError, ensure_finite};
+use crate::error::{Result, StiffnessError, ensure_finite, ensure_finite_result};
 use crate::vjm::smallest_relative_eigenvalue;
 
 /// Relative tolerance on the symmetry of `K` and `M`, and under which a negative eigenvalue
@@ -145,6 +145,9 @@ where
         .transpose()
         .solve_upper_triangular(&y)
         .ok_or_else(not_positive_definite)?;
+    // stiffness and mass of extreme scales can overflow the eigenproblem
+    ensure_finite_result("natural frequencies", omegas.as_slice())?;
+    ensure_finite_result("mode shapes", shapes.as_slice())?;
     Ok(NaturalModes {
         angular_frequencies: omegas,
         shapes,

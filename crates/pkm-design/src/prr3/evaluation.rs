@@ -261,15 +261,16 @@ impl Prr3Study {
             .all(|pose| self.check_pose(&models, pose).is_ok())
     }
 
-    /// The value of objective `o` the optimizer sees (the worst value when it is missing).
+    /// The value of objective `o` the optimizer sees (the worst finite value when it is
+    /// missing: `f64::MAX` for a minimized one, 0 for a maximized one).
     pub(super) fn objective_value(&self, e: &Prr3Evaluation, o: Prr3Objective) -> f64 {
         match o {
-            Prr3Objective::MovingMass => e.moving_mass.unwrap_or(f64::INFINITY),
+            Prr3Objective::MovingMass => e.moving_mass.unwrap_or(f64::MAX),
             Prr3Objective::WorkspaceRadius => e.workspace_radius.unwrap_or(0.0),
             Prr3Objective::GlobalConditioning => e.global_conditioning.unwrap_or(0.0),
             Prr3Objective::WorstStiffness => e.worst_stiffness.unwrap_or(0.0),
             Prr3Objective::FirstNaturalFrequency => e.first_frequency.unwrap_or(0.0),
-            Prr3Objective::PeakActuatorForce => e.peak_actuator_force.unwrap_or(f64::INFINITY),
+            Prr3Objective::PeakActuatorForce => e.peak_actuator_force.unwrap_or(f64::MAX),
         }
     }
 }

@@ -8,7 +8,7 @@ use pkm_kinematics::{
 };
 
 use crate::body::RigidBody;
-use crate::error::{DynamicsError, Result, ensure_non_negative};
+use crate::error::{DynamicsError, Result, ensure_finite_result, ensure_non_negative};
 use crate::inverse::{DynamicsSample, InverseDynamics, apply_wrench, check_wrenches};
 use crate::kinematics::{BodyKinematics, BodyMotion};
 pub use crate::load::CuttingForces;
@@ -517,8 +517,11 @@ impl OrthoglideDynamics {
                 }
             })?;
         }
+        for force in &legs {
+            ensure_finite_result("leg shaking forces", force.as_slice())?;
+        }
         Ok(OrthoglideSample {
-            dynamics: out,
+            dynamics: out.checked()?,
             leg_shaking_forces: legs,
         })
     }

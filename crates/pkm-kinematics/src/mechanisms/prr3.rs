@@ -3,7 +3,7 @@
 use crate::ParameterError;
 use nalgebra::{Rotation2, Vector2};
 
-use crate::error::{KinematicsError, Result, Singularity, ensure_finite};
+use crate::error::{KinematicsError, Result, Singularity, ensure_finite, ensure_finite_result};
 use crate::linalg::{Matrix, Vector};
 use crate::mechanism::{CoordinateKind, Jacobians, JointLimits, Mechanism, WorkingMode};
 use crate::mechanisms::Rpr3Loop;
@@ -367,6 +367,9 @@ impl Mechanism<3> for Prr3 {
             a[(leg, 2)] = self.platform_radius() * b_e_ei;
             b[(leg, leg)] = bi.dot(&ai);
         }
+        // joint positions far beyond the bars' reach (1e308 m) overflow the entries
+        ensure_finite_result("Jacobian A", a.as_slice())?;
+        ensure_finite_result("Jacobian B", b.as_slice())?;
         Ok(Jacobians { a, b })
     }
 

@@ -1,6 +1,6 @@
 //! Speed profiles along a path: the time law `s(t)` of the arc length.
 
-use crate::error::{KinematicsError, Result, ensure_finite, ensure_positive};
+use crate::error::{KinematicsError, Result, ensure_finite, ensure_finite_result, ensure_positive};
 
 /// How fast a path of given length is traversed.
 ///
@@ -209,14 +209,16 @@ impl SpeedProfile {
     ///
     /// # Errors
     /// [`KinematicsError::Parameter`] for a non-positive bound,
-    /// [`KinematicsError::DegeneratePath`] (segment 0) for a non-positive length.
+    /// [`KinematicsError::DegeneratePath`] (segment 0) for a non-positive length,
+    /// [`KinematicsError::Overflow`] when the duration overflows (bounds tiny against the
+    /// length).
     pub fn plan(&self, length: f64) -> Result<TimeLaw> {
         self.validate()?;
         ensure_finite("path length", &[length])?;
         if length <= 0.0 {
             return Err(KinematicsError::DegeneratePath { segment: 0, length });
         }
-        Ok(match *self {
+        let law = match *self {
             Self::Constant { speed } => {
                 TimeLaw::from_phases(length, speed, &[(length / speed, 0.0, 0.0)])
             }
@@ -259,7 +261,10 @@ impl SpeedProfile {
                     ],
                 )
             }
-        })
+        };
+        // a speed or acceleration bound tiny against the length (1e-308 m/s) overflows it
+        ensure_finite_result("trajectory duration", &[law.duration()])?;
+        Ok(law)
     }
 }
 

@@ -3,7 +3,7 @@
 use super::path::{Path, PathPoint};
 use super::profile::{SpeedProfile, TimeLaw};
 use crate::ParameterError;
-use crate::error::{KinematicsError, Result, ensure_finite, ensure_positive};
+use crate::error::{KinematicsError, Result, ensure_finite, ensure_finite_result, ensure_positive};
 use crate::linalg::Vector;
 
 /// Operational state at one time: position `x` (m, rad), velocity `xdot` and acceleration
@@ -23,6 +23,19 @@ pub struct OperationalState<const N: usize> {
 
 /// Cartesian state of a point: position (m), velocity (m/s), acceleration (m/s^2).
 pub type CartesianState = OperationalState<3>;
+
+impl<const N: usize> OperationalState<N> {
+    /// The state if its velocity and acceleration are finite: speeds far beyond any machine's
+    /// (1e154 m/s) overflow the acceleration, which is then an error naming it.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Overflow`](crate::KinematicsError::Overflow).
+    pub(crate) fn checked(self) -> Result<Self> {
+        ensure_finite_result("trajectory velocity", self.xdot.as_slice())?;
+        ensure_finite_result("trajectory acceleration", self.xddot.as_slice())?;
+        Ok(self)
+    }
+}
 
 /// One piece of a trajectory traversed with one time law.
 #[derive(Clone, Debug, PartialEq)]
@@ -213,12 +226,13 @@ impl Trajectory {
     /// [`KinematicsError::NonFinite`] for a non-finite `t`.
     pub fn state_at(&self, t: f64) -> Result<CartesianState> {
         let (point, speed, acceleration) = self.local(t)?;
-        Ok(CartesianState {
+        CartesianState {
             time: t.clamp(0.0, self.duration),
             x: point.position,
             xdot: point.tangent * speed,
             xddot: point.tangent * acceleration + point.curvature * (speed * speed),
-        })
+        }
+        .checked()
     }
 
     /// `count >= 2` states equally spaced in time, from 0 to `duration` inclusive.

@@ -145,18 +145,21 @@ impl ToolTrajectory for TrajectoryI {
         let (psi, rate) = swept_angle(t, self.speed, self.radius, PI)?;
         let t = t.clamp(0.0, self.duration());
         let u = self.in_plane_axis();
-        let tip = circle_state(t, &self.centre, self.radius, &u, &Vector3::z(), psi, rate);
+        let tip =
+            circle_state(t, &self.centre, self.radius, &u, &Vector3::z(), psi, rate).checked()?;
         let slope = (self.delta_end - self.delta_start) / PI;
         let delta = self.delta_start + slope * psi;
         let delta_rate = slope * rate;
         let (sd, cd) = delta.sin_cos();
         let direction = -(u * cd + Vector3::z() * sd);
-        Ok(ToolState {
+        let state = ToolState {
             tip,
             direction,
             direction_rate: (u * sd - Vector3::z() * cd) * delta_rate,
             direction_acceleration: -direction * (delta_rate * delta_rate),
-        })
+        };
+        // tool angles far beyond a turn make the rates overflow
+        state.checked()
     }
 }
 
@@ -248,14 +251,16 @@ impl ToolTrajectory for TrajectoryII {
             &Vector3::y(),
             psi,
             rate,
-        );
+        )
+        .checked()?;
         let (sp, cp) = psi.sin_cos();
         let (sg, cg) = self.gamma.sin_cos();
-        Ok(ToolState {
+        let state = ToolState {
             tip,
             direction: Vector3::new(sg * sp, sg * cp, -cg),
             direction_rate: Vector3::new(cp, -sp, 0.0) * (sg * rate),
             direction_acceleration: -Vector3::new(sp, cp, 0.0) * (sg * rate * rate),
-        })
+        };
+        state.checked()
     }
 }

@@ -4,7 +4,7 @@ use crate::checked::deserialize_through;
 use nalgebra::Vector3;
 
 use super::sampling::{CartesianState, MAX_SAMPLES, Trajectory, sample_times, times_every};
-use crate::error::{Result, ensure_direction};
+use crate::error::{Result, ensure_direction, ensure_finite_result};
 
 /// Tool-tip state and tool direction `v` (unit vector, fig. 3.6-3.7) with its first and
 /// second time derivatives, at one time (`tip.time`).
@@ -22,6 +22,20 @@ pub struct ToolState {
 }
 
 impl ToolState {
+    /// The state if its direction's rates are finite: tool angles or speeds far beyond a
+    /// machine's overflow them, which is then an error naming them.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Overflow`](crate::KinematicsError::Overflow).
+    pub(crate) fn checked(self) -> Result<Self> {
+        ensure_finite_result("tool direction rate", self.direction_rate.as_slice())?;
+        ensure_finite_result(
+            "tool direction acceleration",
+            self.direction_acceleration.as_slice(),
+        )?;
+        Ok(self)
+    }
+
     /// Angular velocity `omega = v x vdot` (rad/s) of the tool axis, the one without a
     /// component about `v` (a 2-dof wrist cannot spin the tool about its axis).
     #[must_use]

@@ -1,4 +1,4 @@
-use super::check_points;
+use super::{check_points, finite_result};
 use crate::error::{MooError, Result};
 
 fn mean_min<A: AsRef<[f64]>, B: AsRef<[f64]>>(
@@ -25,7 +25,7 @@ fn mean_min<A: AsRef<[f64]>, B: AsRef<[f64]>>(
                 .fold(f64::INFINITY, f64::min)
         })
         .sum();
-    Ok(total / from.len() as f64)
+    finite_result("distance indicator", total / from.len() as f64)
 }
 
 fn euclid(a: &[f64], b: &[f64]) -> f64 {

@@ -1,6 +1,6 @@
 use std::collections::BTreeMap;
 
-use super::check_points;
+use super::{check_points, finite_result};
 use crate::error::{MooError, Result};
 
 /// Exact hypervolume (Lebesgue measure) of the region dominated by `points` and bounded by
@@ -47,7 +47,7 @@ pub fn hypervolume<T: AsRef<[f64]>>(points: &[T], reference: &[f64]) -> Result<f
         .map(AsRef::as_ref)
         .filter(|p| p.iter().zip(reference).all(|(a, r)| a < r))
         .collect();
-    Ok(hv(pts, reference))
+    finite_result("hypervolume", hv(pts, reference))
 }
 
 fn hv(pts: Vec<&[f64]>, r: &[f64]) -> f64 {

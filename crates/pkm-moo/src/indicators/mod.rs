@@ -9,6 +9,23 @@ pub use hypervolume::hypervolume;
 
 use crate::error::{MooError, Result};
 
+/// `value` if it is finite: the result of indicator `what` over finite points whose
+/// differences overflow (points near `+-f64::MAX`) is an error, not `inf` or NaN.
+///
+/// # Errors
+/// [`MooError::Overflow`] naming the indicator.
+pub(crate) fn finite_result(what: &'static str, value: f64) -> Result<f64> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(MooError::Overflow {
+            what,
+            index: 0,
+            value,
+        })
+    }
+}
+
 /// Checks that every point has dimension `m` and finite values.
 pub(crate) fn check_points<T: AsRef<[f64]>>(what: &'static str, pts: &[T], m: usize) -> Result<()> {
     for (i, p) in pts.iter().enumerate() {

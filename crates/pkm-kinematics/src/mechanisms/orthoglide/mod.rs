@@ -9,7 +9,8 @@ use std::f64::consts::FRAC_PI_4;
 use nalgebra::Vector3;
 
 use crate::error::{
-    KinematicsError, Result, Singularity, ensure_finite, ensure_non_negative, ensure_positive,
+    KinematicsError, Result, Singularity, ensure_finite, ensure_finite_result, ensure_non_negative,
+    ensure_positive,
 };
 use crate::linalg::{Matrix, Vector};
 use crate::mechanism::{CoordinateKind, Jacobians, JointLimits, Mechanism, WorkingMode};
@@ -429,15 +430,15 @@ impl Mechanism<3> for Orthoglide {
     ///
     /// # Errors
     /// [`KinematicsError::NonFinite`]; [`KinematicsError::Singular`] (serial) where
-    /// `p_i = rho_i`.
+    /// `p_i = rho_i`; [`KinematicsError::Overflow`] for non-finite rates of finite inputs.
     fn joint_rates(&self, x: &Vector<3>, q: &Vector<3>, xdot: &Vector<3>) -> Result<Vector<3>> {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
         ensure_finite("operational velocity", xdot.as_slice())?;
         let pivots = Self::pivots(x, q)?;
-        Ok(Vector::<3>::from_fn(|i, _| {
-            (x - Self::axis(i) * q[i]).dot(xdot) / pivots[i]
-        }))
+        let qdot = Vector::<3>::from_fn(|i, _| (x - Self::axis(i) * q[i]).dot(xdot) / pivots[i]);
+        ensure_finite_result("joint rates", qdot.as_slice())?;
+        Ok(qdot)
     }
 
     /// Analytic: differentiating `|p - rho_i e_i|^2 = L^2` twice gives
@@ -460,10 +461,12 @@ impl Mechanism<3> for Orthoglide {
             ensure_finite(name, v.as_slice())?;
         }
         let pivots = Self::pivots(x, q)?;
-        Ok(Vector::<3>::from_fn(|i, _| {
+        let qddot = Vector::<3>::from_fn(|i, _| {
             let e = Self::axis(i);
             ((x - e * q[i]).dot(xddot) + (xdot - e * qdot[i]).norm_squared()) / pivots[i]
-        }))
+        });
+        ensure_finite_result("joint accelerations", qddot.as_slice())?;
+        Ok(qddot)
     }
 }
 

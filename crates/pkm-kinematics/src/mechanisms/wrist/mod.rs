@@ -12,7 +12,7 @@ use std::f64::consts::{FRAC_PI_2, PI};
 
 use nalgebra::{Matrix3, Rotation3, Vector3};
 
-use crate::error::{KinematicsError, Result, Singularity, ensure_finite};
+use crate::error::{KinematicsError, Result, Singularity, ensure_finite, ensure_finite_result};
 use crate::indices::inverse_condition_number;
 use crate::linalg::{Matrix, Vector};
 use crate::mechanism::{CoordinateKind, Jacobians, JointLimits, Mechanism, WorkingMode};
@@ -471,6 +471,8 @@ impl Mechanism<2> for SphericalWrist {
         ensure_finite("joint position", q.as_slice())?;
         let d = direction_motion(x, xdot, xddot)?;
         let m = self.motion_at_joints(&d, q)?;
-        Ok(Vector::<2>::new(m.theta_ddot[0], m.theta_ddot[1]))
+        let qddot = Vector::<2>::new(m.theta_ddot[0], m.theta_ddot[1]);
+        ensure_finite_result("joint accelerations", qddot.as_slice())?;
+        Ok(qddot)
     }
 }
