@@ -36,8 +36,13 @@ pub fn cases() -> u32 {
 }
 
 /// The proptest configuration of every fuzz test: [`cases`] cases from the workspace's fixed
-/// seed (`PROPTEST_RNG_SEED` in `.cargo/config.toml`).
+/// seed (`PROPTEST_RNG_SEED` in `.cargo/config.toml`), and up to four rejected cases per case.
 #[must_use]
 pub fn config() -> proptest::test_runner::Config {
-    proptest::test_runner::Config::with_cases(cases())
+    let cases = cases();
+    proptest::test_runner::Config {
+        // the tests that keep out values a constructor does not check yet reject many cases
+        max_global_rejects: cases.saturating_mul(4).max(1024),
+        ..proptest::test_runner::Config::with_cases(cases)
+    }
 }

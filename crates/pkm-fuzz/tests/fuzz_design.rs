@@ -79,6 +79,10 @@ proptest! {
         // Likewise `min_inverse_condition: 1e-300`, which makes g3 -inf.
         prop_assume!(!accepted_beyond(params.slider_mass, 1e-9, 1e9));
         prop_assume!(!accepted_beyond(params.min_inverse_condition, 1e-6, 1.0));
+        // Likewise a fixed home posture at y = 1e308 m, which makes g2 inf.
+        if let HomePosture::Fixed { x, y, .. } = params.home {
+            prop_assume!(x.abs() <= 1e6 && y.abs() <= 1e6);
+        }
         let p = params.clone();
         check("Prr3Study::new", &params, move || Prr3Study::new(p).map(|s| s.dimension()))?;
         let Ok(study) = Prr3Study::new(params.clone()) else { return Ok(()) };

@@ -79,7 +79,13 @@ fn range(values: impl Iterator<Item = f64>) -> [f64; 2] {
         return [0.0, 1.0];
     }
     if hi - lo <= f64::EPSILON * hi.abs().max(1.0) {
-        return [lo - 0.5, hi + 0.5];
+        // half a unit either side, or 5 % of the value where half a unit is lost in it (1e31)
+        let pad = if hi + 0.5 > lo - 0.5 {
+            0.5
+        } else {
+            0.05 * hi.abs()
+        };
+        return [(lo - pad).max(f64::MIN), (hi + pad).min(f64::MAX)];
     }
     // halves, so that the span of data near +-f64::MAX does not overflow (the same numbers
     // otherwise: halving is exact)
@@ -115,6 +121,12 @@ struct Ticks {
     count: f64,
 }
 
+/// The largest width or height of a document (px): a larger (or infinite) size asked for is
+/// lowered to it, so that no coordinate overflows.
+const MAX_DOCUMENT_PX: f64 = 1e6;
+/// The smallest cell of a scatter matrix (px): a smaller (or NaN) size is raised to it.
+const MIN_CELL_PX: f64 = 40.0;
+
 /// Font size (px) of titles and of axis labels.
 const TITLE_FONT: f64 = 15.0;
 const LABEL_FONT: f64 = 13.0;
@@ -139,8 +151,16 @@ struct Frame {
 
 impl Frame {
     fn px(&self, p: [f64; 2]) -> (f64, f64) {
-        // in halves, as `range`: the span of a frame may be as wide as f64 allows
-        let along = |v: f64, r: [f64; 2]| (v * 0.5 - r[0] * 0.5) / (r[1] * 0.5 - r[0] * 0.5);
+        // in halves where the span overflows (a frame may be as wide as f64 allows); halving
+        // would lose a subnormal span
+        let along = |v: f64, r: [f64; 2]| {
+            let span = r[1] - r[0];
+            if span.is_finite() {
+                (v - r[0]) / span
+            } else {
+                (v * 0.5 - r[0] * 0.5) / (r[1] * 0.5 - r[0] * 0.5)
+            }
+        };
         (
             self.left + along(p[0], self.xr) * self.width,
             self.top + self.height - along(p[1], self.yr) * self.height,
@@ -348,11 +368,12 @@ impl Layout<'_> {
         let min_frame_width = (x_label + 10.0 - 2.0 * left.min(self.right)).max(100.0);
         let width = width
             .max(left + min_frame_width + self.right)
-            .max(text_width(self.title, TITLE_FONT) + 10.0);
+            .max(text_width(self.title, TITLE_FONT) + 10.0)
+            .min(MAX_DOCUMENT_PX);
         let min_frame_height = (text_width(self.y_label, LABEL_FONT) + 10.0)
             .max(self.min_frame_height)
             .max(100.0);
-        let height = height.max(min_frame_height + 100.0);
+        let height = height.max(min_frame_height + 100.0).min(MAX_DOCUMENT_PX);
         let frame = Frame {
             left,
             top: 40.0,
@@ -381,7 +402,7 @@ const PANEL_TICKS: Ticks = Ticks {
 /// `names`, as in fig. 2.11: scatter plots above the diagonal, each with its axis values, the
 /// Pearson correlation coefficients `correlation[i][j]` below it (`n/a` where one is not
 /// defined, e.g. for a constant variable), and a histogram of each variable on the diagonal.
-/// `cell` is the size of one cell (px). Without a finite sample the matrix says that the set
+/// `cell` is the size of one cell (px, from 40 px: a smaller or NaN size is raised to it). Without a finite sample the matrix says that the set
 /// is empty instead of drawing empty panels.
 #[must_use]
 pub fn scatter_matrix(
@@ -390,6 +411,11 @@ pub fn scatter_matrix(
     correlation: &[Vec<f64>],
     cell: f64,
 ) -> String {
+    let cell = if cell.is_nan() {
+        MIN_CELL_PX
+    } else {
+        cell.clamp(MIN_CELL_PX, MAX_DOCUMENT_PX)
+    };
     let n = columns.len().min(names.len());
     let margin = 30.0;
     let empty = !columns.iter().flatten().any(|v| v.is_finite());
