@@ -125,3 +125,22 @@ fn figures_never_write_non_finite_numbers() {
     assert_eq!(relative_difference(1.7e308, 1.0), "n/a");
     assert_eq!(relative_difference(1.1, 1.0), "+10.0 %");
 }
+
+/// Forward kinematics at joint positions far beyond the machine (the Schur iteration of the
+/// assembly sextic ran forever on overflowed coefficients): an error or finite poses, within
+/// the deadline.
+#[test]
+fn forward_kinematics_of_huge_joint_positions_ends() {
+    for q in [
+        [1e154, -1e154, 1e154],
+        [1e308, 0.0, -1e308],
+        [1e200, 1e200, 1e200],
+    ] {
+        let robot = Prr3::new(1.412, 0.319, 0.620).unwrap();
+        let q = Vector3::from(q);
+        pkm_fuzz::check("Prr3::forward_kinematics", &q, move || {
+            robot.forward_kinematics(&q)
+        })
+        .unwrap();
+    }
+}

@@ -79,7 +79,10 @@ pub fn payload_margin(rated_power: f64, mass: &[f64], power: &[f64]) -> Result<P
     let base_power = power[0];
     let spare = rated_power - base_power;
     let extra_mass = if rate > 0.0 {
-        spare / rate
+        // a rated power near f64::MAX overflows the margin
+        let m = spare / rate;
+        ensure_finite_result("payload margin", &[m])?;
+        m
     } else if spare >= 0.0 {
         f64::INFINITY
     } else {

@@ -3,10 +3,16 @@
 
 use nalgebra::{Complex, Matrix3, SMatrix, Vector2, Vector3};
 
-use crate::error::{KinematicsError, Result, Singularity, ensure_finite, ensure_non_negative};
+use crate::error::{
+    KinematicsError, Result, Singularity, ensure_finite, ensure_finite_result, ensure_non_negative,
+};
 
 /// Number of samples of `h` per turn: more than the `2 * 3 + 1` coefficients of `h`.
 const SAMPLES: usize = 8;
+
+/// Iterations allowed to the Schur decomposition of the sextic's companion matrix (it
+/// converges in a few dozen).
+const SCHUR_ITERATIONS: usize = 10_000;
 
 /// Largest imaginary part, relative to `1 + |t|`, of a companion eigenvalue taken as a real
 /// root. Newton's method then decides: a complex pair that is not near a real mode fails to
@@ -224,7 +230,10 @@ impl Rpr3Loop {
     /// The real roots `phi` (rad) of `h`, at most six.
     ///
     /// # Errors
-    /// [`KinematicsError::Singular`] if `h` vanishes identically.
+    /// [`KinematicsError::Singular`] if `h` vanishes identically;
+    /// [`KinematicsError::Overflow`] if its coefficients overflow and
+    /// [`KinematicsError::NoConvergence`] if the eigenvalues of its companion matrix are not
+    /// found.
     pub fn residual_roots(&self) -> Result<Vec<f64>> {
         let step = std::f64::consts::TAU / SAMPLES as f64;
         let samples: [f64; SAMPLES] = std::array::from_fn(|j| self.residual(step * j as f64).0);
@@ -266,7 +275,17 @@ impl Rpr3Loop {
         for row in 0..6 {
             companion[(row, 5)] = -poly[row] / poly[6];
         }
-        let mut roots: Vec<f64> = companion
+        // coefficients that overflow (joint positions of 1e154 m) would make the Schur
+        // iteration run forever; it is also bounded, as a non-finite input is not its only
+        // way not to converge
+        ensure_finite_result("assembly sextic", companion.as_slice())?;
+        let schur = nalgebra::Schur::try_new(companion, f64::EPSILON, SCHUR_ITERATIONS).ok_or(
+            KinematicsError::NoConvergence {
+                iterations: SCHUR_ITERATIONS,
+                residual: f64::NAN,
+            },
+        )?;
+        let mut roots: Vec<f64> = schur
             .complex_eigenvalues()
             .iter()
             .filter(|t| t.im.abs() <= REAL_ROOT_TOLERANCE * (1.0 + t.re.abs()))

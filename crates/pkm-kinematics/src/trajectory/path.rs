@@ -83,6 +83,15 @@ impl CircularArc {
                 reason: "the arc axes u and w must be non-zero and not parallel",
             })
         };
+        // axes so long that their norm overflows (1e308) are scaled down first
+        let within_range = |v: Vector3<f64>| {
+            if v.norm().is_finite() {
+                v
+            } else {
+                v / v.amax()
+            }
+        };
+        let (u, w) = (within_range(u), within_range(w));
         let u = u.try_normalize(1e-12).ok_or_else(|| degenerate("u"))?;
         let w = (w - u * u.dot(&w))
             .try_normalize(1e-12)
