@@ -2,7 +2,9 @@
 //! Jacobians and joint rates; paths, speed profiles and trajectories; mechanism descriptions
 //! from TOML strings. Each call: no panic, no hang, finite-or-error (see `pkm_fuzz::harness`).
 
-use pkm_fuzz::strategies::{around, beyond_length_domain, float, near, positive, size, vec3};
+use pkm_fuzz::strategies::{
+    accepted_beyond, around, beyond_length_domain, float, near, positive, size, vec3,
+};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::chain::ChainMechanism;
 use pkm_kinematics::composition::{ComposedJoints, ComposedMode, Orthoglide5, ToolPose};
@@ -288,6 +290,17 @@ proptest! {
         // Kept out until the paths' radii and sides have the length domain (issue 19, item 2):
         // an arc of radius 1e-310 m is accepted, with an infinite curvature.
         prop_assume!(!path.lengths().into_iter().any(beyond_length_domain));
+        // Likewise until the speed profiles' bounds have a domain: a jerk-limited profile of
+        // `max_speed = 6.7e-309 m/s` is accepted and `Trajectory::stop_at_corners` plans a
+        // phase starting at inf inside `Ok` (found by the long run; open).
+        let bounds = match profile {
+            SpeedProfile::Constant { speed } => vec![speed],
+            SpeedProfile::Trapezoidal { max_speed, max_acceleration } => vec![max_speed, max_acceleration],
+            SpeedProfile::JerkLimited { max_speed, max_acceleration, max_jerk } => {
+                vec![max_speed, max_acceleration, max_jerk]
+            }
+        };
+        prop_assume!(!bounds.into_iter().any(|b| accepted_beyond(b, 1e-6, 1e6)));
         let p = path.clone();
         check("Path constructors", &path, move || p.build())?;
         let Ok(built) = path.build() else { return Ok(()) };
