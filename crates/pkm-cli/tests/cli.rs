@@ -227,7 +227,9 @@ fn reproduce_writes_figures_with_the_plotted_data() {
         );
         assert!(!text.contains(">NaN<"), "{}: a NaN is shown", svg.display());
         let series = series_points(&text);
-        let cells = text.matches("<rect class=\"cell").count();
+        // a heat map's cells, a mechanism drawing's joints
+        let cells =
+            text.matches("<rect class=\"cell").count() + text.matches("<g class=\"joint\"").count();
         assert!(
             !series.is_empty() || cells > 0,
             "{}: no plotted data",

@@ -15,6 +15,7 @@ pub mod linalg;
 pub mod mechanism;
 pub mod mechanisms;
 pub mod parameter;
+pub mod skeleton;
 pub mod trajectory;
 pub mod validation;
 pub mod workspace;

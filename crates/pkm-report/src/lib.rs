@@ -6,7 +6,9 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod drawing;
 pub mod error;
+pub mod explorer;
 pub mod report;
 pub mod svg;
 

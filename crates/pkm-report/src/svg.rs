@@ -13,7 +13,7 @@
 use std::fmt::Write;
 
 /// Colours of successive series.
-const PALETTE: [&str; 8] = [
+pub(crate) const PALETTE: [&str; 8] = [
     "#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf",
 ];
 
@@ -22,7 +22,7 @@ const PALETTE: [&str; 8] = [
 pub const CHAR_WIDTH_EM: f64 = 0.6;
 
 /// Estimated width (px) of `text` at `font` px.
-fn text_width(text: &str, font: f64) -> f64 {
+pub(crate) fn text_width(text: &str, font: f64) -> f64 {
     text.chars().count() as f64 * CHAR_WIDTH_EM * font
 }
 
@@ -61,7 +61,7 @@ pub struct Plot {
     pub series: Vec<Series>,
 }
 
-fn escape(s: &str) -> String {
+pub(crate) fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
@@ -69,7 +69,7 @@ fn escape(s: &str) -> String {
 }
 
 /// Data range `[lo, hi]` of values, widened by 5 % (or to a unit interval when flat).
-fn range(values: impl Iterator<Item = f64>) -> [f64; 2] {
+pub(crate) fn range(values: impl Iterator<Item = f64>) -> [f64; 2] {
     let (lo, hi) = values
         .filter(|v| v.is_finite())
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -101,31 +101,31 @@ fn ticks_about(lo: f64, hi: f64, count: f64) -> Vec<f64> {
 
 /// Tick values of a frame: their font size (px) and about how many per axis.
 #[derive(Clone, Copy)]
-struct Ticks {
+pub(crate) struct Ticks {
     font: f64,
     count: f64,
 }
 
 /// Font size (px) of titles and of axis labels.
-const TITLE_FONT: f64 = 15.0;
-const LABEL_FONT: f64 = 13.0;
+pub(crate) const TITLE_FONT: f64 = 15.0;
+pub(crate) const LABEL_FONT: f64 = 13.0;
 /// Font size (px) of legend entries.
-const LEGEND_FONT: f64 = 12.0;
+pub(crate) const LEGEND_FONT: f64 = 12.0;
 
 /// The ticks of a full-size plot.
-const PLOT_TICKS: Ticks = Ticks {
+pub(crate) const PLOT_TICKS: Ticks = Ticks {
     font: 11.0,
     count: 5.0,
 };
 
 /// A drawing area of the SVG: pixel box and data ranges.
-struct Frame {
-    left: f64,
-    top: f64,
-    width: f64,
-    height: f64,
-    xr: [f64; 2],
-    yr: [f64; 2],
+pub(crate) struct Frame {
+    pub(crate) left: f64,
+    pub(crate) top: f64,
+    pub(crate) width: f64,
+    pub(crate) height: f64,
+    pub(crate) xr: [f64; 2],
+    pub(crate) yr: [f64; 2],
 }
 
 impl Frame {
@@ -174,7 +174,7 @@ impl Frame {
     }
 
     /// The title above the frame, centred on it but kept inside a document `width` px wide.
-    fn title(&self, out: &mut String, title: &str, width: f64) {
+    pub(crate) fn title(&self, out: &mut String, title: &str, width: f64) {
         let half = 0.5 * text_width(title, TITLE_FONT);
         let centre =
             (self.left + 0.5 * self.width).clamp(half + 5.0, (width - half - 5.0).max(half + 5.0));
@@ -187,7 +187,7 @@ impl Frame {
 
     /// The axis labels: `x_label` under the frame (`height`: of the document), `y_label`
     /// turned left of it.
-    fn labels(&self, out: &mut String, height: f64, x_label: &str, y_label: &str) {
+    pub(crate) fn labels(&self, out: &mut String, height: f64, x_label: &str, y_label: &str) {
         let _ = writeln!(
             out,
             "<text x=\"{:.1}\" y=\"{:.1}\" font-size=\"{LABEL_FONT}\" text-anchor=\"middle\">{}</text>",
@@ -204,7 +204,7 @@ impl Frame {
     }
 
     /// The frame's border and, with `ticks`, its tick marks and values.
-    fn axes(&self, out: &mut String, ticks: Option<Ticks>) {
+    pub(crate) fn axes(&self, out: &mut String, ticks: Option<Ticks>) {
         let _ = writeln!(
             out,
             "<rect x=\"{:.2}\" y=\"{:.2}\" width=\"{:.2}\" height=\"{:.2}\" fill=\"none\" stroke=\"black\"/>",
@@ -309,20 +309,26 @@ impl Plot {
 
 /// What a plot with a frame, a title, axis labels and something at its right (a legend)
 /// needs room for.
-struct Layout<'a> {
-    title: &'a str,
-    x_label: &'a str,
-    y_label: &'a str,
+pub(crate) struct Layout<'a> {
+    pub(crate) title: &'a str,
+    pub(crate) x_label: &'a str,
+    pub(crate) y_label: &'a str,
     /// Room (px) right of the frame.
-    right: f64,
+    pub(crate) right: f64,
     /// Smallest frame height (px) the right-hand content needs.
-    min_frame_height: f64,
+    pub(crate) min_frame_height: f64,
 }
 
 impl Layout<'_> {
     /// The frame, and the document's width and height: at least `width` x `height`, larger
     /// where a text would not fit.
-    fn fit(&self, width: f64, height: f64, xr: [f64; 2], yr: [f64; 2]) -> (Frame, f64, f64) {
+    pub(crate) fn fit(
+        &self,
+        width: f64,
+        height: f64,
+        xr: [f64; 2],
+        yr: [f64; 2],
+    ) -> (Frame, f64, f64) {
         let probe = Frame {
             left: 0.0,
             top: 0.0,
@@ -354,7 +360,7 @@ impl Layout<'_> {
     }
 }
 
-fn header(width: f64, height: f64) -> String {
+pub(crate) fn header(width: f64, height: f64) -> String {
     format!(
         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{width}\" height=\"{height}\" viewBox=\"0 0 {width} {height}\" font-family=\"sans-serif\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
     )

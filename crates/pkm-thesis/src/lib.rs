@@ -7,6 +7,7 @@
 )]
 
 pub mod beyond;
+pub mod drawings;
 pub mod error;
 pub mod fitted_motor;
 pub mod motor_selection;

@@ -31,6 +31,7 @@ use pkm_pathplace::{
 };
 
 use crate::beyond::{self, BeyondResults};
+use crate::drawings;
 use crate::error::Result;
 use crate::fitted_motor::{self, FittedMotorResults};
 use pkm_moo::Sense;
@@ -775,7 +776,41 @@ fn figures(results: &StudyResults, r: &mut Report) -> Result<()> {
         r.add_file(format!("{}.svg", map.name), heat.to_svg(640.0, 520.0))?;
         let _ = writeln!(md, "![{0}]({0}.svg)", map.name);
     }
+    placement_drawings(results, r, &mut md)?;
     r.markdown.push_str(&md);
+    Ok(())
+}
+
+/// Drawings `placement_best_energy.svg` and `placement_worst_energy.svg`: the Orthoglide at
+/// the start of the path placed at the lowest- and highest-energy placements of our Pareto
+/// set (Table 4.6, `E_t` rows), the placed path overlaid.
+///
+/// # Errors
+/// Those of the problem's set-up and of the kinematics.
+fn placement_drawings(results: &StudyResults, r: &mut Report, md: &mut String) -> Result<()> {
+    let Some(extremes) = results
+        .table_4_6
+        .table
+        .iter()
+        .find(|e| e.objective == Objective::Energy)
+    else {
+        return Ok(());
+    };
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let robot = pkm_dynamics::BodyKinematics::mechanism(problem.dynamics());
+    md.push_str("\nThe Orthoglide at the start of the path at the placements of lowest and highest energy of our Pareto set (actuated sliders in red):\n\n");
+    for (name, label, (placement, energy)) in [
+        ("placement_best_energy.svg", "lowest", extremes.min),
+        ("placement_worst_energy.svg", "highest", extremes.max),
+    ] {
+        let title = format!(
+            "Orthoglide 3-axis, {label} E_t = {energy:.2} J at {}",
+            placement_text(&placement)
+        );
+        let d = drawings::placed_path(&title, robot, problem.path(), &placement)?;
+        let _ = writeln!(md, "![{name}]({name})");
+        r.add_file(name, d.to_svg(720.0, 640.0))?;
+    }
     Ok(())
 }
 

@@ -22,6 +22,7 @@ use std::fmt::Write;
 
 use pkm_moo::decision::correlation_matrix;
 use pkm_moo::hypervolume;
+use pkm_report::explorer::{ColumnKind, Explorer};
 use pkm_report::svg::{Plot, Series, Style, scatter_matrix};
 use pkm_report::{Report, markdown_table, relative_difference};
 
@@ -31,7 +32,10 @@ use pkm_design::prr3::{
 };
 use pkm_design::{DesignError, DesignFamily, DesignRecord, Synthesis};
 
+use crate::drawings;
 use crate::error::Result;
+use pkm_kinematics::na::Vector3;
+use pkm_kinematics::{Prr3, WorkingMode};
 
 /// One design of thesis Table 2.4: name, `[R, r, L_b, r_j, r_p]` (m), `m_t` (kg), `R_w` (m).
 pub type ThesisDesign = (&'static str, [f64; 5], f64, f64);
@@ -405,6 +409,14 @@ pub fn prr3_report(outcome: &Prr3StudyOutcome) -> Result<Report> {
     for (name, svg) in figures(outcome)? {
         report.add_file(name, svg)?;
     }
+    let drawings = design_drawings(outcome)?;
+    if !drawings.is_empty() {
+        md.push_str("\nThe Table 2.4 designs at their home posture under our model (actuated sliders in red, the regular workspace shaded):\n\n");
+        for (name, svg) in drawings {
+            let _ = writeln!(md, "![{name}]({name})");
+            report.add_file(name, svg)?;
+        }
+    }
     let vars = &VARIABLE_NAMES[..];
     let (obj, con) = (&outcome.objective_names, &outcome.constraint_names);
     report.add_file("front.csv", to_csv(&outcome.front, vars, obj, con))?;
@@ -417,8 +429,103 @@ pub fn prr3_report(outcome: &Prr3StudyOutcome) -> Result<Report> {
         .map(|t| problem.assess(&with_mode(&t.x, &outcome.params)))
         .collect();
     report.add_file("table_2_4.csv", to_csv(&table, vars, obj, con))?;
+    if !outcome.front.is_empty() {
+        let _ = writeln!(
+            md,
+            "\nExplore the Pareto set (scatter, parallel coordinates, each design drawn at its \
+             home posture): open [explorer.html](explorer.html) in a browser.\n"
+        );
+        report.add_file("explorer.html", explorer(outcome, problem.family())?)?;
+    }
     report.markdown = md;
     Ok(report)
+}
+
+/// The explorer page of the Pareto set: the design variables, the objectives and the
+/// constraints of each design, and its drawing at its home posture with its regular workspace.
+///
+/// # Errors
+/// Those of the kinematics (none for a design whose home posture was found admissible).
+fn explorer(outcome: &Prr3StudyOutcome, study: &Prr3Study) -> Result<String> {
+    let mut e = Explorer::new("3-PRR Pareto set (thesis ch. 2, problem 2.55)");
+    let n_x = outcome.front.first().map_or(0, |d| d.x.len());
+    for k in 0..n_x {
+        e = match VARIABLE_NAMES.get(k) {
+            Some(name) => e.column(name, "m", ColumnKind::Variable),
+            None => e.column("working mode", "", ColumnKind::Variable),
+        };
+    }
+    for o in study.objectives() {
+        e = e.column(o.name, o.unit, ColumnKind::Objective);
+    }
+    for name in &outcome.constraint_names {
+        e = e.column(name, "", ColumnKind::Constraint);
+    }
+    for (i, d) in outcome.front.iter().enumerate() {
+        let values: Vec<f64> =
+            d.x.iter()
+                .chain(&d.objectives)
+                .chain(&d.constraints)
+                .copied()
+                .collect();
+        let name = format!("design {}", i + 1);
+        let drawing = design_drawing(&name, &d.x, &study.evaluate(&d.x))?;
+        e = e.row(&name, &values, drawing.map(|d| d.to_svg(480.0, 420.0)));
+    }
+    Ok(e.to_html())
+}
+
+/// The drawing of the design `x` (`[R, r, L_b, ...]`) evaluated as `evaluation`, at its home
+/// posture in its working mode with its regular workspace; `None` without a home posture.
+///
+/// # Errors
+/// Those of the kinematics.
+fn design_drawing(
+    name: &str,
+    x: &[f64],
+    evaluation: &Prr3Evaluation,
+) -> Result<Option<pkm_report::drawing::Drawing>> {
+    let (Some(home), [big_r, r, l_b, ..]) = (evaluation.home, x) else {
+        return Ok(None);
+    };
+    let robot = Prr3::new(*big_r, *r, *l_b)?;
+    let title = format!(
+        "{name} at home (x_c, y_c, phi_c) = ({:.3} m, {:.3} m, {:.1} deg)",
+        home[0],
+        home[1],
+        home[2].to_degrees()
+    );
+    let mut d = drawings::drawing_at(
+        &title,
+        &robot,
+        &Vector3::from(home),
+        WorkingMode(evaluation.working_mode),
+    )?;
+    if let Some(r_w) = evaluation.workspace_radius {
+        d.overlays.push(drawings::circle(
+            &format!("regular workspace, R_w = {r_w:.3} m"),
+            [home[0], home[1]],
+            r_w,
+        ));
+    }
+    Ok(Some(d))
+}
+
+/// Drawings `design_I.svg`, ... of the Table 2.4 designs that have a home posture under our
+/// model, at that posture in their working mode, with the regular workspace (the disc of
+/// radius `R_w` about the home position) overlaid.
+///
+/// # Errors
+/// Those of the kinematics (none for a design whose home posture was found admissible).
+fn design_drawings(outcome: &Prr3StudyOutcome) -> Result<Vec<(String, String)>> {
+    let mut out = Vec::new();
+    for t in &outcome.thesis_designs {
+        let name = format!("Design {} of Table 2.4", t.name);
+        if let Some(d) = design_drawing(&name, &t.x, &t.ours)? {
+            out.push((format!("design_{}.svg", t.name), d.to_svg(640.0, 560.0)));
+        }
+    }
+    Ok(out)
 }
 
 /// Figures 2.8, 2.9 and 2.11 as `(file name, SVG)`.

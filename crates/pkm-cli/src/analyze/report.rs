@@ -4,8 +4,10 @@
 use std::fmt::Write as _;
 
 use pkm::kinematics::chain::ChainMechanism;
-use pkm::kinematics::chain::ChainModel;
+use pkm::kinematics::chain::{ChainModel, OperationalSpace};
+use pkm::kinematics::skeleton::Skeletal;
 use pkm::kinematics::{CoordinateKind, Mechanism, RegularShape};
+use pkm_report::drawing::Overlay;
 use pkm_report::svg::{HeatMap, Plot, Series, Style};
 use pkm_report::{Report, markdown_table};
 use serde_json::json;
@@ -134,6 +136,36 @@ fn outline<const N: usize>(a: &Analysis<N>, axes: [usize; 2]) -> Option<Vec<[f64
     })
 }
 
+/// The drawing `mechanism.svg` of `m` at home in the analysed working mode, with the regular
+/// region's outline in the `x y` plane (through home) when the region spans `x` and `y`.
+fn drawing<const N: usize>(
+    m: &ChainMechanism<N>,
+    a: &Analysis<N>,
+    r: &mut Report,
+    md: &mut String,
+) -> Result<()> {
+    let skeleton = m.skeleton(&a.home.x, &a.home.q)?;
+    let title = format!(
+        "{} at home, working mode {}",
+        m.model().description().name,
+        a.mode.0
+    );
+    let mut d = pkm_thesis::drawings::drawing(&title, &skeleton);
+    if m.model().space() != OperationalSpace::Pointing {
+        let z = if skeleton.planar { 0.0 } else { a.home.x[2] };
+        if let Some(points) = outline(a, [0, 1]) {
+            d.overlays.push(Overlay {
+                name: "regular workspace (section through home)".to_owned(),
+                points: points.iter().map(|p| [p[0], p[1], z]).collect(),
+                closed: true,
+            });
+        }
+    }
+    r.add_file("mechanism.svg", d.to_svg(FIGURE.0, FIGURE.1))?;
+    md.push_str("![the mechanism at home](mechanism.svg)\n\n");
+    Ok(())
+}
+
 /// The report and the JSON summary of an analysis of `m` read from `file`.
 pub fn report<const N: usize>(
     file: &str,
@@ -171,6 +203,7 @@ pub fn report<const N: usize>(
         a.home.singularity.parallel,
         a.home.singularity.serial,
     );
+    drawing(m, a, &mut r, md)?;
     // reachable workspace
     let step = a.grid_step;
     let dim = a.spanned.len();

@@ -242,6 +242,60 @@ impl Leg {
         (pre, frame)
     }
 
+    /// The leg's joints at the coordinates `q`, for drawings: each described joint from its
+    /// frame before its first coordinate's motion to its frame after its last one (before the
+    /// fixed placement of the next joint), its kind from its motions (one revolute: R, one
+    /// prismatic: P, two revolutes: U, a revolute and a prismatic: C, a parallelogram: Pa),
+    /// and a final S at the end frame when the leg ends in one.
+    pub(crate) fn skeleton(&self, q: &LegCoordinates) -> crate::skeleton::SkeletonLeg {
+        use crate::skeleton::{JointKind, SkeletonJoint};
+        let (pre, end) = self.frames(q);
+        let mut joints: Vec<SkeletonJoint> = Vec::new();
+        let mut k = 0;
+        while k < self.coordinates.len() {
+            let joint = self.coordinates[k].joint;
+            let last = (k..self.coordinates.len())
+                .take_while(|&m| self.coordinates[m].joint == joint)
+                .last()
+                .unwrap_or(k);
+            let motions: Vec<Motion> = (k..=last).map(|m| self.coordinates[m].motion).collect();
+            let kind = match motions.as_slice() {
+                [Motion::Prismatic(_)] => JointKind::P,
+                [Motion::Parallelogram { .. }] => JointKind::Pa,
+                [Motion::Revolute(_), Motion::Revolute(_)] => JointKind::U,
+                [Motion::Revolute(_), Motion::Prismatic(_)] => JointKind::C,
+                _ => JointKind::R,
+            };
+            let axis = match self.coordinates[k].motion {
+                Motion::Revolute(a)
+                | Motion::Prismatic(a)
+                | Motion::Parallelogram { axis: a, .. } => a,
+            };
+            let moved = pre[last] * self.coordinates[last].motion.transform(q.values[last]);
+            joints.push(SkeletonJoint {
+                kind,
+                from: pre[k].translation.vector,
+                to: moved.translation.vector,
+                axis: pre[k].rotation * axis,
+                actuated: (k..=last).contains(&self.actuated),
+            });
+            k = last + 1;
+        }
+        if self.spherical_end {
+            joints.push(SkeletonJoint::at(
+                JointKind::S,
+                end.translation.vector,
+                Vector3::zeros(),
+                false,
+            ));
+        }
+        crate::skeleton::SkeletonLeg {
+            base: self.base.translation.vector,
+            joints,
+            end: end.translation.vector,
+        }
+    }
+
     /// Twist `(omega; v)` that a unit rate of coordinate `k` gives the leg's end, with `v` the
     /// velocity of `point`, in base-frame components; `pre` is the joint frame of `k`.
     fn twist(&self, k: usize, q: f64, pre: &Isometry3<f64>, point: &Vector3<f64>) -> Twist {
