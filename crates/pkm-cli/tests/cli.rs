@@ -403,6 +403,23 @@ fn every_mechanism_description_is_analysed_consistently() {
             let target = &link[..link.find(')').unwrap()];
             assert!(out.join(target).is_file(), "{name}: broken link {target}");
         }
+        // the mechanism drawn at home: every joint of every leg, in each view
+        let drawing = std::fs::read_to_string(out.join("mechanism.svg")).unwrap();
+        let joints = pkm_report::drawing::read_joints(&drawing);
+        let views = if drawing.contains("data-view=\"isometric\"") {
+            4
+        } else {
+            1
+        };
+        assert!(
+            !joints.is_empty() && joints.len() % views == 0,
+            "{name}: {} joints",
+            joints.len()
+        );
+        assert!(
+            joints.iter().any(|j| j.actuated),
+            "{name}: no actuated joint drawn"
+        );
         for f in summary["files"].as_array().unwrap() {
             let path = out.join(f.as_str().unwrap());
             if path.extension().is_some_and(|e| e == "svg") {

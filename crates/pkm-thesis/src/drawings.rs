@@ -116,8 +116,49 @@ pub fn placed_path(
     let mut d = drawing_at(title, robot, &start, WorkingMode(0))?;
     d.overlays.push(Overlay {
         name: "placed path".to_owned(),
-        points: points.iter().map(point).collect(),
+        points: without_collinear(&points).iter().map(point).collect(),
         closed: false,
     });
     Ok(d)
+}
+
+/// `points` without the interior points that lie on the segment of their neighbours (the
+/// samples along a straight stretch of a path draw nothing the stretch's ends do not).
+fn without_collinear(points: &[Vector3<f64>]) -> Vec<Vector3<f64>> {
+    let mut out: Vec<Vector3<f64>> = Vec::with_capacity(points.len());
+    for (k, p) in points.iter().enumerate() {
+        let straight = match (out.last(), points.get(k + 1)) {
+            (Some(a), Some(b)) => {
+                let (u, v) = (p - a, b - p);
+                u.cross(&v).norm() <= 1e-9 * u.norm() * v.norm() && u.dot(&v) > 0.0
+            }
+            _ => false,
+        };
+        if !straight {
+            out.push(*p);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn collinear_samples_are_dropped_and_corners_kept() {
+        let p = |x: f64, y: f64| Vector3::new(x, y, 0.0);
+        let path = [
+            p(0.0, 0.0),
+            p(0.5, 0.0),
+            p(1.0, 0.0),
+            p(1.0, 0.5),
+            p(1.0, 1.0),
+            p(0.0, 1.0),
+        ];
+        assert_eq!(
+            without_collinear(&path),
+            vec![p(0.0, 0.0), p(1.0, 0.0), p(1.0, 1.0), p(0.0, 1.0)]
+        );
+    }
 }

@@ -21,6 +21,7 @@ use std::fmt::Write;
 
 use pkm_dynamics::OrthoglideDynamics;
 use pkm_moo::LocalOptions;
+use pkm_report::explorer::{ColumnKind, Explorer};
 use pkm_report::svg::{HeatMap, Plot, Series, Style, scatter_matrix};
 use pkm_report::{Report, markdown_table, relative_difference};
 
@@ -777,8 +778,68 @@ fn figures(results: &StudyResults, r: &mut Report) -> Result<()> {
         let _ = writeln!(md, "![{0}]({0}.svg)", map.name);
     }
     placement_drawings(results, r, &mut md)?;
+    if !results.table_4_6.front.is_empty() {
+        r.add_file("explorer.html", explorer(results)?)?;
+        md.push_str(
+            "\nExplore the Pareto placements (scatter, parallel coordinates, each placement \
+             drawn with its path): open [explorer.html](explorer.html) in a browser.\n",
+        );
+    }
     r.markdown.push_str(&md);
     Ok(())
+}
+
+/// The explorer page of the Pareto placements of Table 4.6: the placement, the four
+/// objectives and the constraints (4.20) of each, and the Orthoglide at the start of the
+/// placed path.
+///
+/// # Errors
+/// Those of the problem's set-up and of the kinematics.
+fn explorer(results: &StudyResults) -> Result<String> {
+    let mode = STUDY_REGENERATION;
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let robot = pkm_dynamics::BodyKinematics::mechanism(problem.dynamics());
+    let mut e =
+        Explorer::new("Orthoglide 3-axis: Pareto placements of Table 4.6 (0.03 m x 0.06 m)")
+            .column("x_Op", "m", ColumnKind::Variable)
+            .column("y_Op", "m", ColumnKind::Variable)
+            .column("z_Op", "m", ColumnKind::Variable)
+            .column("phi", "deg", ColumnKind::Variable);
+    for (name, unit) in [
+        ("E_t", "J"),
+        ("I_df", "N"),
+        ("I_f", "N"),
+        ("tau_max", "N m"),
+    ] {
+        e = e.column(name, unit, ColumnKind::Objective);
+    }
+    let actuators = results
+        .table_4_6
+        .front
+        .first()
+        .map_or(0, |p| p.constraints.len() / 4);
+    for i in 1..=actuators {
+        for what in ["range low", "range high", "rate", "torque"] {
+            e = e.column(&format!("q{i} {what}"), "", ColumnKind::Constraint);
+        }
+    }
+    for (k, p) in results.table_4_6.front.iter().enumerate() {
+        let values: Vec<f64> = [
+            p.placement[0],
+            p.placement[1],
+            p.placement[2],
+            p.placement[3].to_degrees(),
+        ]
+        .into_iter()
+        .chain(p.objectives(mode))
+        .chain(p.constraints.iter().copied())
+        .collect();
+        let name = format!("placement {}", k + 1);
+        let title = format!("{name} at {}", placement_text(&p.placement));
+        let d = drawings::placed_path(&title, robot, problem.path(), &p.placement)?;
+        e = e.row(&name, &values, Some(d.to_svg(480.0, 460.0)));
+    }
+    Ok(e.to_html())
 }
 
 /// Drawings `placement_best_energy.svg` and `placement_worst_energy.svg`: the Orthoglide at
@@ -890,6 +951,20 @@ mod tests {
         let pareto = file("fig_4_19_E_t_I_df.svg");
         assert_eq!(pareto.matches("<circle").count(), front);
         assert!(md.contains("(fig_4_16.svg)"));
+        // the Orthoglide drawn at both energy extremes with its path, and one explorer row
+        // (with its drawing) per Pareto placement
+        for name in ["placement_best_energy.svg", "placement_worst_energy.svg"] {
+            let svg = file(name);
+            assert_eq!(
+                pkm_report::drawing::read_joints(svg).len(),
+                4 * 12,
+                "{name}"
+            );
+            assert!(svg.contains("data-name=\"placed path\""));
+        }
+        let explorer = file("explorer.html");
+        assert_eq!(explorer.matches("{\"label\":\"placement ").count(), front);
+        assert_eq!(explorer.matches("<svg ").count(), front);
         // beyond the thesis: both stiffness rows, the 5-axis rows with five motors, and the
         // reference row's total equal to a direct evaluation
         assert!(calls.contains(&Progress {
