@@ -104,6 +104,12 @@ impl Browser {
             .stderr(Stdio::null())
             .spawn()
             .unwrap();
+        // built first, so that its drop stops chromedriver whatever fails next
+        let mut browser = Browser {
+            driver,
+            port,
+            session: String::new(),
+        };
         let started = Instant::now();
         while http(port, "GET", "/status", None)
             .ok()
@@ -116,11 +122,6 @@ impl Browser {
             );
             std::thread::sleep(Duration::from_millis(100));
         }
-        let mut browser = Browser {
-            driver,
-            port,
-            session: String::new(),
-        };
         let args = [
             "--headless",
             "--no-sandbox",
