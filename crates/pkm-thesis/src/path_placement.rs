@@ -22,6 +22,7 @@ use std::fmt::Write;
 use pkm_dynamics::OrthoglideDynamics;
 use pkm_kinematics::ResourceLimits;
 use pkm_moo::LocalOptions;
+use pkm_report::explorer::{ColumnKind, Explorer};
 use pkm_report::svg::{HeatMap, Plot, Series, Style, scatter_matrix};
 use pkm_report::{Report, markdown_table, relative_difference};
 
@@ -32,6 +33,7 @@ use pkm_pathplace::{
 };
 
 use crate::beyond::{self, BeyondResults};
+use crate::drawings;
 use crate::error::Result;
 use crate::fitted_motor::{self, FittedMotorResults};
 use pkm_moo::Sense;
@@ -786,7 +788,101 @@ fn figures(results: &StudyResults, r: &mut Report) -> Result<()> {
         r.add_file(format!("{}.svg", map.name), heat.to_svg(640.0, 520.0))?;
         let _ = writeln!(md, "![{0}]({0}.svg)", map.name);
     }
+    placement_drawings(results, r, &mut md)?;
+    if !results.table_4_6.front.is_empty() {
+        r.add_file("explorer.html", explorer(results)?)?;
+        md.push_str(
+            "\nExplore the Pareto placements (scatter, parallel coordinates, each placement \
+             drawn with its path): open [explorer.html](explorer.html) in a browser.\n",
+        );
+    }
     r.markdown.push_str(&md);
+    Ok(())
+}
+
+/// The explorer page of the Pareto placements of Table 4.6: the placement, the four
+/// objectives and the constraints (4.20) of each, and the Orthoglide at the start of the
+/// placed path.
+///
+/// # Errors
+/// Those of the problem's set-up and of the kinematics.
+fn explorer(results: &StudyResults) -> Result<String> {
+    let mode = STUDY_REGENERATION;
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let robot = pkm_dynamics::BodyKinematics::mechanism(problem.dynamics());
+    let mut e =
+        Explorer::new("Orthoglide 3-axis: Pareto placements of Table 4.6 (0.03 m x 0.06 m)")
+            .column("x_Op", "m", ColumnKind::Variable)
+            .column("y_Op", "m", ColumnKind::Variable)
+            .column("z_Op", "m", ColumnKind::Variable)
+            .column("phi", "deg", ColumnKind::Variable);
+    for (name, unit) in [
+        ("E_t", "J"),
+        ("I_df", "N"),
+        ("I_f", "N"),
+        ("tau_max", "N m"),
+    ] {
+        e = e.column(name, unit, ColumnKind::Objective);
+    }
+    let actuators = results
+        .table_4_6
+        .front
+        .first()
+        .map_or(0, |p| p.constraints.len() / 4);
+    for i in 1..=actuators {
+        for what in ["range low", "range high", "rate", "torque"] {
+            e = e.column(&format!("q{i} {what}"), "", ColumnKind::Constraint);
+        }
+    }
+    for (k, p) in results.table_4_6.front.iter().enumerate() {
+        let values: Vec<f64> = [
+            p.placement[0],
+            p.placement[1],
+            p.placement[2],
+            p.placement[3].to_degrees(),
+        ]
+        .into_iter()
+        .chain(p.objectives(mode))
+        .chain(p.constraints.iter().copied())
+        .collect();
+        let name = format!("placement {}", k + 1);
+        let title = format!("{name} at {}", placement_text(&p.placement));
+        let d = drawings::placed_path(&title, robot, problem.path(), &p.placement)?;
+        e = e.row(&name, &values, Some(d.to_svg(480.0, 460.0)));
+    }
+    Ok(e.to_html())
+}
+
+/// Drawings `placement_best_energy.svg` and `placement_worst_energy.svg`: the Orthoglide at
+/// the start of the path placed at the lowest- and highest-energy placements of our Pareto
+/// set (Table 4.6, `E_t` rows), the placed path overlaid.
+///
+/// # Errors
+/// Those of the problem's set-up and of the kinematics.
+fn placement_drawings(results: &StudyResults, r: &mut Report, md: &mut String) -> Result<()> {
+    let Some(extremes) = results
+        .table_4_6
+        .table
+        .iter()
+        .find(|e| e.objective == Objective::Energy)
+    else {
+        return Ok(());
+    };
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let robot = pkm_dynamics::BodyKinematics::mechanism(problem.dynamics());
+    md.push_str("\nThe Orthoglide at the start of the path at the placements of lowest and highest energy of our Pareto set (actuated sliders in red):\n\n");
+    for (name, label, (placement, energy)) in [
+        ("placement_best_energy.svg", "lowest", extremes.min),
+        ("placement_worst_energy.svg", "highest", extremes.max),
+    ] {
+        let title = format!(
+            "Orthoglide 3-axis, {label} E_t = {energy:.2} J at {}",
+            placement_text(&placement)
+        );
+        let d = drawings::placed_path(&title, robot, problem.path(), &placement)?;
+        let _ = writeln!(md, "![{name}]({name})");
+        r.add_file(name, d.to_svg(720.0, 640.0))?;
+    }
     Ok(())
 }
 
@@ -867,6 +963,20 @@ mod tests {
         let pareto = file("fig_4_19_E_t_I_df.svg");
         assert_eq!(pareto.matches("<circle").count(), front);
         assert!(md.contains("(fig_4_16.svg)"));
+        // the Orthoglide drawn at both energy extremes with its path, and one explorer row
+        // (with its drawing) per Pareto placement
+        for name in ["placement_best_energy.svg", "placement_worst_energy.svg"] {
+            let svg = file(name);
+            assert_eq!(
+                pkm_report::drawing::read_joints(svg).len(),
+                4 * 12,
+                "{name}"
+            );
+            assert!(svg.contains("data-name=\"placed path\""));
+        }
+        let explorer = file("explorer.html");
+        assert_eq!(explorer.matches("{\"label\":\"placement ").count(), front);
+        assert_eq!(explorer.matches("<svg ").count(), front);
         // beyond the thesis: both stiffness rows, the 5-axis rows with five motors, and the
         // reference row's total equal to a direct evaluation
         assert!(calls.contains(&Progress {
