@@ -5,6 +5,7 @@
 use pkm_dynamics::RigidBody;
 use pkm_fuzz::harness::non_finite_in_text;
 use pkm_kinematics::na::{Matrix3, Matrix6, Vector3};
+use pkm_kinematics::parameter::{INERTIA_DOMAIN_KG_M2, LENGTH_DOMAIN_M, SPEED_DOMAIN};
 use pkm_kinematics::trajectory::SpeedProfile;
 use pkm_kinematics::{KinematicsError, Mechanism, Prr3, WorkingMode};
 use pkm_moo::MooError;
@@ -37,19 +38,39 @@ fn joint_rates_of_huge_velocities_are_an_overflow() {
 
 #[test]
 fn a_duration_that_overflows_is_an_error() {
-    let profile = SpeedProfile::constant(1.310654625576681e-308).unwrap();
-    match profile.plan(60.78753308150939) {
-        Err(KinematicsError::Overflow { what, .. }) => assert_eq!(what, "trajectory duration"),
+    // found as `inf` inside `Ok`: a speed of 1.3e-308 m/s over 60.8 m; since the speed
+    // domain (issue 19, item 2) such a speed is refused where it enters, naming it
+    match SpeedProfile::constant(1.310654625576681e-308) {
+        Err(KinematicsError::Parameter(e)) => assert_eq!(e.name, "V_p"),
         other => panic!("{other:?}"),
     }
+    // and the slowest speed of the domain over the longest path of the length domain plans a
+    // finite duration
+    let profile = SpeedProfile::constant(SPEED_DOMAIN.0).unwrap();
+    let plan = profile.plan(LENGTH_DOMAIN_M.1).unwrap();
+    assert!(
+        non_finite_in_text(&format!("{plan:?}")).is_none(),
+        "{plan:?}"
+    );
 }
 
 #[test]
 fn an_inertia_near_the_largest_float_has_finite_moments() {
-    let body = RigidBody::new(
+    // found as NaN principal moments of an inertia of 1.8e308 kg m^2; since the inertia
+    // domain such a body is refused, naming the inertia, and the largest inertia of the
+    // domain has finite moments
+    match RigidBody::new(
         1.0,
         Vector3::zeros(),
         Matrix3::from_diagonal_element(f64::MAX),
+    ) {
+        Err(e) => assert!(e.to_string().contains("inertia"), "{e}"),
+        Ok(body) => panic!("accepted: {body:?}"),
+    }
+    let body = RigidBody::new(
+        1.0,
+        Vector3::zeros(),
+        Matrix3::from_diagonal_element(INERTIA_DOMAIN_KG_M2.1),
     )
     .unwrap();
     assert!(body.principal_moments().iter().all(|m| m.is_finite()));
