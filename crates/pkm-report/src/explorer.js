@@ -188,7 +188,8 @@
       });
     });
     var pic = html("div", { id: "drawing" }, d);
-    if (r.drawing) pic.innerHTML = r.drawing;
+    var tpl = r.drawing && document.getElementById("drawing-" + i);
+    if (tpl) pic.appendChild(tpl.content.cloneNode(true));
     draw();
   }
 

@@ -7,7 +7,9 @@
 //! The script (`src/explorer.js`, about 250 lines, written for this crate, no dependency)
 //! reads the data from a `<script id="explorer-data" type="application/json">` element:
 //! `{"title", "columns": [{"name", "unit", "kind"}], "rows": [{"label", "values", "drawing"}]}`,
-//! a missing value being `null`. The detail panel (`#detail`) shows each value with six
+//! a missing value being `null` and `drawing` whether row `i` has a drawing, which the page
+//! holds as the SVG markup of a `<template id="drawing-i">` (inert until shown; not a JSON
+//! string, which would escape every quote of it). The detail panel (`#detail`) shows each value with six
 //! significant digits in a `<td class="value" data-column="NAME">`; each scatter point is a
 //! `<circle class="point" data-row="K">`.
 //!
@@ -179,7 +181,7 @@ impl Explorer {
                 if i > 0 { "," } else { "" },
                 json_string(&r.label),
                 values.join(","),
-                r.drawing.as_deref().map_or("null".to_owned(), json_string)
+                if r.drawing.is_some() { "true" } else { "false" }
             );
         }
         out.push_str("]}");
@@ -207,9 +209,23 @@ impl Explorer {
              <div id=\"top\"><div id=\"scatter-box\"></div><div id=\"detail\"><p>No design selected.</p></div></div>\n\
              <div id=\"parallel-box\"></div>\n\
              <script id=\"explorer-data\" type=\"application/json\">{}</script>\n\
-             <script>\n{SCRIPT}</script>\n</body>\n</html>\n",
-            self.to_json()
+             {}<script>\n{SCRIPT}</script>\n</body>\n</html>\n",
+            self.to_json(),
+            self.templates()
         )
+    }
+
+    /// Each row's drawing as the markup of a `<template id="drawing-i">` element: inert until
+    /// the detail panel clones it, and written as it is, where a JSON string would escape
+    /// every quote of the SVG (a quarter of the page for the Orthoglide's four views).
+    fn templates(&self) -> String {
+        let mut out = String::new();
+        for (i, r) in self.rows.iter().enumerate() {
+            if let Some(svg) = &r.drawing {
+                let _ = writeln!(out, "<template id=\"drawing-{i}\">{svg}</template>");
+            }
+        }
+        out
     }
 }
 
@@ -228,8 +244,11 @@ mod tests {
         assert!(json.contains(r#""title":"a \"b\" <\/script>""#), "{json}");
         assert!(json.contains(r#""values":[1.5,null]"#));
         assert!(json.contains(r#""values":[0.1,null]"#));
-        assert!(json.contains(r#""drawing":"<svg>\n<\/svg>""#));
+        assert!(json.contains(r#""drawing":true"#) && json.contains(r#""drawing":false"#));
         let html = e.to_html();
+        // the drawing is written once, as a template of its row, not inside the JSON data
+        assert!(html.contains("<template id=\"drawing-0\"><svg>\n</svg></template>"));
+        assert!(!html.contains("drawing-1"));
         // one closing script tag per script element: the data cannot close its own early
         assert_eq!(html.matches("</script>").count(), 2);
         assert!(!html.contains("src=") && !html.contains("href="));
