@@ -253,7 +253,7 @@ impl Drawing {
         if self.planar {
             self.top_view_svg(width, height)
         } else {
-            self.four_views_svg(width, height)
+            self.views_svg(&[TOP, FRONT, SIDE, ISOMETRIC], width, height)
         }
     }
 
@@ -305,9 +305,24 @@ impl Drawing {
         out
     }
 
-    fn four_views_svg(&self, width: f64, height: f64) -> String {
+    /// The top and isometric views side by side (a planar machine: its top view, as
+    /// [`to_svg`](Self::to_svg)): the compact form, e.g. for the detail panel of an
+    /// [`Explorer`](crate::explorer::Explorer) with many rows, at half the size of the four
+    /// views.
+    #[must_use]
+    pub fn to_svg_top_and_isometric(&self, width: f64, height: f64) -> String {
+        if self.planar {
+            self.top_view_svg(width, height)
+        } else {
+            self.views_svg(&[TOP, ISOMETRIC], width, height)
+        }
+    }
+
+    /// `views` in square cells, two per row, at one scale, with the legend and a scale bar
+    /// on the right.
+    fn views_svg(&self, views: &[View], width: f64, height: f64) -> String {
         const GAP: f64 = 30.0;
-        let views = [TOP, FRONT, SIDE, ISOMETRIC];
+        let rows = views.len().div_ceil(2) as f64;
         let legend = self.legend_width();
         let title_width = text_width(&self.title, TITLE_FONT) + 20.0;
         let caption_width = views
@@ -317,13 +332,13 @@ impl Drawing {
             + 10.0;
         // a square cell per view; the page grows to hold the title and the legend
         let cell = ((width - legend - 3.0 * GAP) / 2.0)
-            .min((height - 60.0 - 3.0 * GAP) / 2.0)
+            .min((height - 60.0 - (rows + 1.0) * GAP) / rows)
             .max(caption_width)
             .max(120.0);
         let w = (3.0 * GAP + 2.0 * cell + legend)
             .max(title_width)
             .max(width);
-        let h = (60.0 + 3.0 * GAP + 2.0 * cell).max(height);
+        let h = (60.0 + (rows + 1.0) * GAP + rows * cell).max(height);
         // one scale for every view: the largest extent fits its cell
         let extents: Vec<[[f64; 2]; 2]> = views
             .iter()
@@ -721,17 +736,32 @@ mod tests {
     /// the 0.01 px rounding of the coordinates.
     #[test]
     fn joints_read_back_where_they_are() {
-        for planar in [true, false] {
+        for (planar, compact) in [(true, false), (false, false), (true, true), (false, true)] {
             let d = drawing(planar);
-            let svg = d.to_svg(300.0, 200.0);
+            let svg = if compact {
+                d.to_svg_top_and_isometric(300.0, 200.0)
+            } else {
+                d.to_svg(300.0, 200.0)
+            };
             assert!(
                 overflowing_text(&svg).is_empty(),
                 "{:?}",
                 overflowing_text(&svg)
             );
             let joints = read_joints(&svg);
-            let views = if planar { 1 } else { 4 };
+            let views = match (planar, compact) {
+                (true, _) => 1,
+                (false, true) => 2,
+                (false, false) => 4,
+            };
             assert_eq!(joints.len(), views * 6);
+            if compact && !planar {
+                assert!(
+                    joints
+                        .iter()
+                        .all(|j| j.view == "top" || j.view == "isometric")
+                );
+            }
             for j in &joints {
                 let view = [TOP, FRONT, SIDE, ISOMETRIC]
                     .into_iter()

@@ -791,7 +791,8 @@ fn figures(results: &StudyResults, r: &mut Report) -> Result<()> {
 
 /// The explorer page of the Pareto placements of Table 4.6: the placement, the four
 /// objectives and the constraints (4.20) of each, and the Orthoglide at the start of the
-/// placed path.
+/// placed path (top and isometric views: the four views of every placement would take the
+/// page past 1 MB).
 ///
 /// # Errors
 /// Those of the problem's set-up and of the kinematics.
@@ -837,7 +838,11 @@ fn explorer(results: &StudyResults) -> Result<String> {
         let name = format!("placement {}", k + 1);
         let title = format!("{name} at {}", placement_text(&p.placement));
         let d = drawings::placed_path(&title, robot, problem.path(), &p.placement)?;
-        e = e.row(&name, &values, Some(d.to_svg(480.0, 460.0)));
+        e = e.row(
+            &name,
+            &values,
+            Some(d.to_svg_top_and_isometric(480.0, 300.0)),
+        );
     }
     Ok(e.to_html())
 }
@@ -965,6 +970,13 @@ mod tests {
         let explorer = file("explorer.html");
         assert_eq!(explorer.matches("{\"label\":\"placement ").count(), front);
         assert_eq!(explorer.matches("<svg ").count(), front);
+        // the page's budget (issue 20): under 15 kB per placement, so that a front of 60
+        // placements (`pkm reproduce --quick` has 56) stays under 1 MB
+        assert!(
+            explorer.len() <= 15_000 * front,
+            "{} bytes for {front} placements",
+            explorer.len()
+        );
         // beyond the thesis: both stiffness rows, the 5-axis rows with five motors, and the
         // reference row's total equal to a direct evaluation
         assert!(calls.contains(&Progress {
