@@ -1,7 +1,7 @@
 //! The explorer page in a real browser: headless Chromium driven through chromedriver's
-//! WebDriver HTTP API (a small client over `std::net::TcpStream`), on the explorer of a small
-//! 3-PRR study (the study of `pkm reproduce --quick` takes minutes in a debug build; this one
-//! has the same report code on a budget of 12 x 5). A real click on a point of the scatter
+//! WebDriver HTTP API (a small client over `std::net::TcpStream`), on the chapter-2 explorer
+//! of `pkm reproduce --quick` (its 3-PRR study, 20 designs x 15 generations, seed 1, run here
+//! through the same report code: about 5 s in the test profile). A real click on a point of the scatter
 //! must fill the detail panel with that design's values from the page's JSON data; a
 //! screenshot is saved under the test's output folder.
 //!
@@ -235,16 +235,13 @@ fn a_click_on_a_point_shows_its_design_in_the_detail_panel() {
         );
         return;
     }
-    let params = Prr3StudyParams {
-        relative_step: 1.0 / 10.0,
-        orientation_samples: 3,
-        ..Default::default()
-    };
+    // the chapter-2 study of `pkm reproduce --quick` (default parameters, 20 designs x 15
+    // generations, seed 1): the page is the one that command writes
     let budget = Budget {
-        population: 12,
-        generations: 5,
+        population: 20,
+        generations: 15,
     };
-    let outcome = run_prr3_study(&params, budget, 1, None).unwrap();
+    let outcome = run_prr3_study(&Prr3StudyParams::default(), budget, 1, None).unwrap();
     assert!(outcome.front.len() >= 2, "a front to explore");
     let report = prr3_report(&outcome).unwrap();
     let html = &report
