@@ -1,8 +1,8 @@
 //! The explorer page in a real browser: headless Chromium driven through chromedriver's
 //! WebDriver HTTP API (a small client over `std::net::TcpStream`), on the chapter-2 explorer
 //! of `pkm reproduce --quick` (its 3-PRR study, 20 designs x 15 generations, seed 1, run here
-//! through the same report code: about 5 s in the test profile). A real click on a point of the scatter
-//! must fill the detail panel with that design's values from the page's JSON data; a
+//! through the same report code: about 5 s in the test profile). A real click on a point of
+//! the scatter must fill the detail panel with that design's values from the page's JSON data; a
 //! screenshot is saved under the test's output folder.
 //!
 //! Skipped, with a message, only when `/usr/bin/chromium` or `/usr/bin/chromedriver` is
