@@ -17,8 +17,8 @@ pub use error::{DesignError, Result};
 /// The direction of an objective (defined in `pkm-moo`, re-exported for the studies here).
 pub use pkm_moo::Sense;
 pub use prr3::{
-    HomePosture, Infeasibility, PoseFailure, Prr3Bounds, Prr3Evaluation, Prr3Models, Prr3Objective,
-    Prr3Study, Prr3StudyParams, WorkingModeChoice,
+    HomePosture, Infeasibility, MIN_INVERSE_CONDITION_DOMAIN, PoseFailure, Prr3Bounds,
+    Prr3Evaluation, Prr3Models, Prr3Objective, Prr3Study, Prr3StudyParams, WorkingModeChoice,
 };
 pub use synthesis::{
     Assessment, DesignFamily, DesignRecord, ObjectiveSpec, Synthesis, SynthesisResult,

@@ -31,8 +31,8 @@ pub use evaluation::Prr3Evaluation;
 pub use infeasibility::{Infeasibility, PoseFailure};
 pub use models::Prr3Models;
 pub use params::{
-    HomePosture, Prr3Bounds, Prr3Objective, Prr3StudyParams, THESIS_WRENCH, VARIABLE_NAMES,
-    WorkingModeChoice,
+    HomePosture, MIN_INVERSE_CONDITION_DOMAIN, Prr3Bounds, Prr3Objective, Prr3StudyParams,
+    THESIS_WRENCH, VARIABLE_NAMES, WorkingModeChoice,
 };
 pub use pose::peak_actuator_force;
 

@@ -45,6 +45,36 @@ fn a_huge_slider_mass_is_refused_naming_it() {
 }
 
 #[test]
+fn a_vanishing_threshold_or_a_far_home_is_refused_naming_it() {
+    // g3 divides by the threshold: 1e-300 made it -inf (found by the fuzz suite)
+    for c in [1e-300, 5e-324, 0.0, 1.5, f64::NAN] {
+        let params = Prr3StudyParams {
+            min_inverse_condition: c,
+            ..Prr3StudyParams::default()
+        };
+        assert_eq!(refused_name(params), "min_inverse_condition", "{c}");
+    }
+    // a fixed home at y = 1e308 m made g2 inf
+    for (x, y, phi) in [(0.0, 1e308, 0.0), (-2e6, 0.0, 0.0), (0.0, 0.0, 1e308)] {
+        let params = Prr3StudyParams {
+            home: HomePosture::Fixed { x, y, phi },
+            ..Prr3StudyParams::default()
+        };
+        assert_eq!(refused_name(params), "home", "{x} {y} {phi}");
+    }
+    let params = Prr3StudyParams {
+        min_inverse_condition: 1e-6,
+        home: HomePosture::Fixed {
+            x: 0.0,
+            y: -1e6,
+            phi: 0.0,
+        },
+        ..Prr3StudyParams::default()
+    };
+    assert!(Prr3Study::new(params).is_ok());
+}
+
+#[test]
 fn resolutions_beyond_the_limits_are_refused_before_any_evaluation() {
     // relative_step = 1e-9: 1e9 shells of 6e9 points each
     let fine = Prr3StudyParams {

@@ -114,20 +114,3 @@ where
 {
     prop::collection::vec(component, 0..=max_len)
 }
-
-/// Whether `v` is a positive finite number outside `[lo, hi]`: a value that a constructor
-/// without a parameter domain still accepts and whose arithmetic overflows. The tests keep
-/// such values out, each naming the constructor, until the domains of issue 19 (item 2) are
-/// checked where the parameters enter.
-#[must_use]
-pub fn accepted_beyond(v: f64, lo: f64, hi: f64) -> bool {
-    v.is_finite() && v > 0.0 && !(lo..=hi).contains(&v)
-}
-
-/// [`accepted_beyond`] for a length outside
-/// [`LENGTH_DOMAIN_M`](pkm_kinematics::parameter::LENGTH_DOMAIN_M).
-#[must_use]
-pub fn beyond_length_domain(v: f64) -> bool {
-    let (lo, hi) = pkm_kinematics::parameter::LENGTH_DOMAIN_M;
-    accepted_beyond(v, lo, hi)
-}

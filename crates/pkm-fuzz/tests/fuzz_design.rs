@@ -8,7 +8,7 @@
 //! (`relative_step = 1e-9` runs until the memory is exhausted).
 
 use pkm_design::{HomePosture, Prr3Objective, Prr3Study, Prr3StudyParams, Synthesis};
-use pkm_fuzz::strategies::{accepted_beyond, around, float, near, positive};
+use pkm_fuzz::strategies::{around, float, near, positive};
 use pkm_fuzz::{check, check_value, config};
 use proptest::prelude::*;
 
@@ -74,15 +74,6 @@ proptest! {
 
     #[test]
     fn prr3_study(params in params(), x in design()) {
-        // Kept out until the slider mass has a domain (issue 19, item 2):
-        // `Prr3StudyParams { slider_mass: 1e308, .. }` is accepted and the moving mass is inf.
-        // Likewise `min_inverse_condition: 1e-300`, which makes g3 -inf.
-        prop_assume!(!accepted_beyond(params.slider_mass, 1e-9, 1e9));
-        prop_assume!(!accepted_beyond(params.min_inverse_condition, 1e-6, 1.0));
-        // Likewise a fixed home posture at y = 1e308 m, which makes g2 inf.
-        if let HomePosture::Fixed { x, y, .. } = params.home {
-            prop_assume!(x.abs() <= 1e6 && y.abs() <= 1e6);
-        }
         let p = params.clone();
         check("Prr3Study::new", &params, move || Prr3Study::new(p).map(|s| s.dimension()))?;
         let Ok(study) = Prr3Study::new(params.clone()) else { return Ok(()) };
@@ -103,8 +94,6 @@ proptest! {
 
     #[test]
     fn tiny_synthesis(params in params(), pop in 1_usize..6, generations in 0_usize..3) {
-        // as in `prr3_study`
-        prop_assume!(!accepted_beyond(params.slider_mass, 1e-9, 1e9));
         let params = Prr3StudyParams { relative_step: params.relative_step.max(0.2), ..params };
         let input = (params.clone(), pop, generations);
         check("Synthesis::run_nsga2", &input, move || {

@@ -6,7 +6,7 @@ use pkm_dynamics::{
     CuttingForces, ExternalWrench, Gravity, InverseDynamics, MotionState, OrthoglideDynamics,
     OrthoglideMasses, Prr3Dynamics, Prr3Masses, RigidBody, WristDynamics, cutting_wrench,
 };
-use pkm_fuzz::strategies::{accepted_beyond, around, float, near, positive, vec3};
+use pkm_fuzz::strategies::{around, float, near, positive, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::mechanisms::wrist::direction_motion;
 use pkm_kinematics::na::{Isometry3, Matrix3, Vector2, Vector3};
@@ -128,9 +128,6 @@ proptest! {
         mode in 0_u32..8,
         w in wrench(4),
     ) {
-        // Kept out until the masses, radii and density have domains (issue 19, item 2):
-        // `Prr3Masses::new` accepts a density of 1e154 kg/m^3, and the moving mass is inf.
-        prop_assume!(!masses.into_iter().any(|m| accepted_beyond(m, 1e-9, 1e9)));
         let robot = Prr3::new(1.412, 0.319, 0.620).map_err(|e| TestCaseError::fail(e.to_string()))?;
         check("Prr3Masses::new / Prr3Dynamics::new", &masses, move || {
             let m = Prr3Masses::new(masses[0], masses[1], masses[2], masses[3])?;
@@ -151,8 +148,6 @@ proptest! {
         w in wrench(20),
     ) {
         let (m, side_gyration_radius) = masses;
-        // Kept out likewise: `OrthoglideDynamics::new` accepts masses of 1e154 kg.
-        prop_assume!(!m.into_iter().any(|m| accepted_beyond(m, 1e-9, 1e9)));
         let masses = OrthoglideMasses {
             actuator: m[0],
             foot: m[1],

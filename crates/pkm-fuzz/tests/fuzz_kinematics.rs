@@ -2,9 +2,7 @@
 //! Jacobians and joint rates; paths, speed profiles and trajectories; mechanism descriptions
 //! from TOML strings. Each call: no panic, no hang, finite-or-error (see `pkm_fuzz::harness`).
 
-use pkm_fuzz::strategies::{
-    accepted_beyond, around, beyond_length_domain, float, near, positive, size, vec3,
-};
+use pkm_fuzz::strategies::{around, float, near, positive, size, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::chain::ChainMechanism;
 use pkm_kinematics::composition::{ComposedJoints, ComposedMode, Orthoglide5, ToolPose};
@@ -123,9 +121,6 @@ proptest! {
         leg in ([near(0.150), near(0.080), near(0.031)], float()),
         l_workspace in near(0.2),
     ) {
-        // Kept out until the Orthoglide's lengths have their domain (issue 19, item 2):
-        // `Orthoglide::from_workspace(1e154, ..)` is accepted with infinite joint limits.
-        prop_assume!(![link, l_workspace, leg.0[0], leg.0[1], leg.0[2]].into_iter().any(beyond_length_domain));
         let ([foot_length, parallelogram_width, platform_offset], foot_angle) = leg;
         let geometry = LegGeometry { foot_length, foot_angle, parallelogram_width, platform_offset };
         check("Orthoglide::new", &(link, geometry), move || {
@@ -145,8 +140,6 @@ proptest! {
         xdot in vec3(float()),
         mode in 0_u32..8,
     ) {
-        // as in `orthoglide_constructors`: a link of 1e154 m gives infinite joint positions
-        prop_assume!(!beyond_length_domain(link));
         if let Ok(robot) = Orthoglide::new(link, LegGeometry::ORTHOGLIDE_3AXIS) {
             mechanism_calls("Orthoglide", &robot, x, q, xdot, mode)?;
             let p = Vector3::from(x);
@@ -222,15 +215,6 @@ enum PathInput {
 }
 
 impl PathInput {
-    /// The lengths among the parameters (radii, sides).
-    fn lengths(&self) -> Vec<f64> {
-        match self {
-            Self::Arc(_, r, ..) | Self::Circle(_, r, ..) => vec![*r],
-            Self::Rectangle(l, w) => vec![*l, *w],
-            Self::Line(..) | Self::Polyline(_) => Vec::new(),
-        }
-    }
-
     fn build(&self) -> pkm_kinematics::Result<Path> {
         let v = |a: &[f64; 3]| Vector3::from(*a);
         match self {
@@ -287,20 +271,6 @@ proptest! {
         count in size(),
         step in positive(),
     ) {
-        // Kept out until the paths' radii and sides have the length domain (issue 19, item 2):
-        // an arc of radius 1e-310 m is accepted, with an infinite curvature.
-        prop_assume!(!path.lengths().into_iter().any(beyond_length_domain));
-        // Likewise until the speed profiles' bounds have a domain: a jerk-limited profile of
-        // `max_speed = 6.7e-309 m/s` is accepted and `Trajectory::stop_at_corners` plans a
-        // phase starting at inf inside `Ok` (found by the long run; open).
-        let bounds = match profile {
-            SpeedProfile::Constant { speed } => vec![speed],
-            SpeedProfile::Trapezoidal { max_speed, max_acceleration } => vec![max_speed, max_acceleration],
-            SpeedProfile::JerkLimited { max_speed, max_acceleration, max_jerk } => {
-                vec![max_speed, max_acceleration, max_jerk]
-            }
-        };
-        prop_assume!(!bounds.into_iter().any(|b| accepted_beyond(b, 1e-6, 1e6)));
         let p = path.clone();
         check("Path constructors", &path, move || p.build())?;
         let Ok(built) = path.build() else { return Ok(()) };

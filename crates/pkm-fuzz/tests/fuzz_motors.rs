@@ -2,7 +2,7 @@
 //! adversarial motions, duty cycles, sizing, electric energy, payload margins, catalogues
 //! from edited TOML and CSV text. Each call: no panic, no hang, finite-or-error.
 
-use pkm_fuzz::strategies::{beyond_length_domain, float, floats, near, positive, small_size};
+use pkm_fuzz::strategies::{float, floats, near, positive, small_size};
 use pkm_fuzz::{check, config};
 use pkm_motors::catalogue::files::EMBEDDED_TOML;
 use pkm_motors::{
@@ -79,10 +79,6 @@ proptest! {
         check("Transmission::belt", &(ratio, efficiency), move || {
             Transmission::belt(ratio, efficiency).map(|t| (t.ratio(), t.efficiency(), t.inertia()))
         })?;
-        // Kept out until the lead has a length domain (issue 19, item 2, the constructors'
-        // parameter domains): `BallScrew::with_lead(1e-310)` is accepted and its transmission
-        // factor and inertia are inf inside `Ok`.
-        prop_assume!(!beyond_length_domain(lead));
         check("BallScrew::with_lead", &lead, move || {
             BallScrew::orthoglide().with_lead(lead).map(|b| (b.transmission_factor(), b.inertia(), b.friction_force()))
         })?;

@@ -9,7 +9,7 @@
 // the closures return the crate's own (large) error type, as its entry points do
 #![allow(clippy::result_large_err)]
 
-use pkm_fuzz::strategies::{accepted_beyond, around, float, near, positive, small_size, vec3};
+use pkm_fuzz::strategies::{around, float, near, positive, small_size, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::na::Vector3;
 use pkm_moo::LocalOptions;
@@ -76,10 +76,6 @@ proptest! {
         size in [near(0.03), near(0.06), near(0.66)],
         at in placement(),
     ) {
-        // Kept out until the feed speed has a domain (issue 19, item 2): the rectangle at
-        // 1.3e97 m/s is accepted and its energies are NaN inside `Ok` (found by the long
-        // run; open).
-        prop_assume!(!accepted_beyond(size[2], 1e-6, 1e6));
         check("orthoglide_3axis_rectangle + evaluate", &(size, at), move || {
             orthoglide_3axis_rectangle(size[0], size[1], size[2])?.evaluate(&at)
         })?;

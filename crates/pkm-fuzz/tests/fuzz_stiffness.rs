@@ -3,9 +3,7 @@
 //! deflection and the natural frequencies of adversarial matrices. Each call: no panic, no
 //! hang, finite-or-error.
 
-use pkm_fuzz::strategies::{
-    accepted_beyond, around, beyond_length_domain, float, near, positive, vec3,
-};
+use pkm_fuzz::strategies::{around, float, near, positive, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::na::{Matrix3, Matrix6, Vector3, Vector6};
 use pkm_kinematics::{Prr3, WorkingMode};
@@ -40,12 +38,6 @@ proptest! {
             Material::new(material[0], material[1], material[2])
                 .map(|m| (m.youngs_modulus(), m.shear_modulus(), m.density()))
         })?;
-        // Kept out until the sections have a length domain (issue 19, item 2, the
-        // constructors' parameter domains): `CrossSection::new` accepts a radius of 1e154 m,
-        // whose area and moments overflow to inf inside `Ok`.
-        // Likewise a radius of 1e-310 m, whose moments underflow to 0 and make a beam's
-        // compliance inf, and a beam of 1e154 m.
-        prop_assume!(![shape.1, shape.2, length].into_iter().any(beyond_length_domain));
         let shape = match shape.0 {
             0 => SectionShape::SolidCircle { radius: shape.1 },
             1 => SectionShape::Tube { outer_radius: shape.1, inner_radius: shape.2 },
@@ -103,10 +95,6 @@ proptest! {
         check("planar_stiffness", &k, move || planar_stiffness(&k))?;
         let w = Vector6::from(wrench);
         check("deflection", &(k, wrench), move || deflection(&k, &w))?;
-        // Kept out until the thresholds have a domain (issue 19, item 2):
-        // `AccuracyRequirements::new` accepts 1e-300 N/m, and `constraints` (which cannot
-        // fail) divides by it to -inf.
-        prop_assume!(!thresholds.into_iter().any(|t| accepted_beyond(t, 1e-6, 1e12)));
         check("AccuracyRequirements::constraints", &(k, thresholds), move || {
             let r = AccuracyRequirements::new(thresholds[0], thresholds[1], thresholds[2])?;
             Ok::<_, pkm_stiffness::StiffnessError>(r.constraints(&planar_stiffness(&k)?))

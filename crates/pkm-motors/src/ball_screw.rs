@@ -2,7 +2,9 @@
 
 use std::f64::consts::{PI, TAU};
 
-use crate::error::{MotorsError, Result, ensure_efficiency, ensure_non_negative, ensure_positive};
+use crate::error::{
+    MotorsError, Result, ensure_efficiency, ensure_length, ensure_non_negative, ensure_positive,
+};
 
 /// Unchecked parameters of a ball screw; [`BallScrew::new`] checks them.
 #[derive(Clone, Debug, PartialEq)]
@@ -35,16 +37,17 @@ pub struct BallScrew {
 }
 
 impl BallScrew {
-    /// Checks the parameters: positive diameter, length, lead and density, non-negative
+    /// Checks the parameters: diameter, length and lead in
+    /// [`LENGTH_DOMAIN_M`](crate::LENGTH_DOMAIN_M), positive density, non-negative
     /// friction torque, efficiency in `(0, 1]`.
     ///
     /// # Errors
     /// [`MotorsError::InvalidParameter`] naming the offending value (e.g. a zero or negative
     /// `lead`).
     pub fn new(spec: BallScrewSpec) -> Result<Self> {
-        ensure_positive("diameter", spec.diameter)?;
-        ensure_positive("length", spec.length)?;
-        ensure_positive("lead", spec.lead)?;
+        ensure_length("diameter", spec.diameter)?;
+        ensure_length("length", spec.length)?;
+        ensure_length("lead", spec.lead)?;
         ensure_positive("density", spec.density)?;
         ensure_non_negative("friction_torque", spec.friction_torque)?;
         ensure_efficiency("efficiency", spec.efficiency)?;
@@ -70,7 +73,8 @@ impl BallScrew {
     /// The same screw with another lead (m), e.g. for a design sweep.
     ///
     /// # Errors
-    /// [`MotorsError::InvalidParameter`] for a lead <= 0.
+    /// [`MotorsError::InvalidParameter`] for a lead outside
+    /// [`LENGTH_DOMAIN_M`](crate::LENGTH_DOMAIN_M).
     pub fn with_lead(&self, lead: f64) -> Result<Self> {
         Self::new(BallScrewSpec {
             lead,

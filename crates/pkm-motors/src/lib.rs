@@ -22,7 +22,7 @@ pub use catalogue::{Catalogue, Entry};
 pub use drive::{Actuator, DriveChain, InertiaReflection, MotorDemand, MotorMap, MotorState};
 pub use duty_cycle::DutyCycle;
 pub use electric::{EnergyBreakdown, PowerTerms, Regeneration};
-pub use error::{MotorsError, Result};
+pub use error::{LENGTH_DOMAIN_M, MotorsError, Result};
 pub use motor::{
     ElectricConstants, ElectricSpec, Gearmotor, GearmotorSpec, InertiaSide, Motor, MotorSpec,
     rad_per_s_to_rpm, rpm_to_rad_per_s,

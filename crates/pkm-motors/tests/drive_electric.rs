@@ -78,7 +78,9 @@ fn motor_torque_by_hand() {
 #[test]
 fn invalid_drive_parameters_are_typed_errors() {
     let spec = BallScrew::orthoglide().spec().clone();
-    for lead in [0.0, -0.01, f64::NAN] {
+    // 1e-310 and 1e154: beyond the length domain, the transmission factor or the inertia
+    // overflowed inside `Ok` (found by the fuzz suite)
+    for lead in [0.0, -0.01, f64::NAN, 1e-310, 1e154] {
         assert!(matches!(
             BallScrew::new(BallScrewSpec {
                 lead,

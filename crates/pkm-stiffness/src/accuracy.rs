@@ -8,7 +8,7 @@
 
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
-use crate::error::{Result, StiffnessError, ensure_finite, ensure_finite_result, ensure_positive};
+use crate::error::{Result, StiffnessError, ensure_finite, ensure_finite_result};
 use crate::vjm::smallest_relative_eigenvalue;
 
 /// `C = K^-1` by Cholesky factorization.
@@ -227,12 +227,15 @@ impl AccuracyRequirements {
     /// Requirements on `k_xy^min` (N/m), `k_z` (N/m) and `k_phi_z` (N m/rad).
     ///
     /// # Errors
-    /// [`StiffnessError::Parameter`] if a threshold is not finite and positive.
+    /// [`StiffnessError::Parameter`] if a threshold lies outside
+    /// [`STIFFNESS_DOMAIN`](pkm_kinematics::parameter::STIFFNESS_DOMAIN) (`constraints`
+    /// divides by the thresholds, which must neither vanish nor overflow).
     pub fn new(k_xy_min: f64, k_z_min: f64, k_phi_z_min: f64) -> Result<Self> {
+        use pkm_kinematics::ensure_stiffness;
         Ok(Self {
-            k_xy_min: ensure_positive("k_xy_min", k_xy_min)?,
-            k_z_min: ensure_positive("k_z_min", k_z_min)?,
-            k_phi_z_min: ensure_positive("k_phi_z_min", k_phi_z_min)?,
+            k_xy_min: ensure_stiffness("k_xy_min", k_xy_min)?,
+            k_z_min: ensure_stiffness("k_z_min", k_z_min)?,
+            k_phi_z_min: ensure_stiffness("k_phi_z_min", k_phi_z_min)?,
         })
     }
 

@@ -87,13 +87,16 @@ fn requirements_as_constraints() {
     let g = req.constraints(&idx);
     assert_eq!(req.satisfied(&idx), g.iter().all(|&v| v <= 0.0));
     assert!((g[0] - (1.0 - idx.k_xy_min / 1e6)).abs() < 1e-15);
-    assert!(matches!(
-        AccuracyRequirements::new(1e6, 0.0, 1.0),
-        Err(StiffnessError::Parameter(ParameterError {
-            name: "k_z_min",
-            ..
-        }))
-    ));
+    // 0, and 1e-300 beyond the stiffness domain (`constraints` divided by it to -inf)
+    for k in [0.0, 1e-300, 1e300] {
+        assert!(matches!(
+            AccuracyRequirements::new(1e6, k, 1.0),
+            Err(StiffnessError::Parameter(ParameterError {
+                name: "k_z_min",
+                ..
+            }))
+        ));
+    }
 }
 
 #[test]

@@ -142,6 +142,11 @@ impl Prr3Objective {
     }
 }
 
+/// The domain of the threshold `min_inverse_condition` of g3 (2.51): from `1e-6` to `1`
+/// (`1/kappa` never exceeds 1). g3 divides by the threshold, so below `1e-6` it would grow
+/// beyond `1e6` and, for a subnormal threshold, overflow.
+pub const MIN_INVERSE_CONDITION_DOMAIN: (f64, f64) = (1e-6, 1.0);
+
 /// Every parameter of a 3-PRR study; [`Prr3Study::new`](super::Prr3Study::new) validates them.
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -158,7 +163,8 @@ pub struct Prr3StudyParams {
     pub actuator: ActuatorStiffness,
     /// Stiffness requirements g4-g6 (2.54), erratum 11 resolved by the threshold chosen there.
     pub requirements: AccuracyRequirements,
-    /// Smallest admissible `1/kappa(J~)`, g3 (2.51): 0.1.
+    /// Smallest admissible `1/kappa(J~)`, g3 (2.51): 0.1; within
+    /// [`MIN_INVERSE_CONDITION_DOMAIN`].
     pub min_inverse_condition: f64,
     /// Orientation range `Delta phi` swept at every position (rad): 20 deg (sec. 2.5.2.2).
     pub orientation_range: f64,
@@ -214,8 +220,10 @@ impl Prr3StudyParams {
     /// [`DesignError::Parameter`] for bounds that are not finite with
     /// `0 <= lower <= upper` (and `R, r, L_b` bounds positive), a slider mass outside
     /// [`MASS_DOMAIN_KG`](pkm_kinematics::parameter::MASS_DOMAIN_KG), a
-    /// threshold outside `(0, 1]`, a negative orientation range, zero orientation samples, a
-    /// step outside `(0, 1)`, a working mode outside `0..8`, a non-finite home posture, bad
+    /// threshold outside [`MIN_INVERSE_CONDITION_DOMAIN`], a negative orientation range, zero orientation samples, a
+    /// step outside `(0, 1)`, a working mode outside `0..8`, a home posture whose centre lies
+    /// beyond `1e6` m (the magnitude of [`LENGTH_DOMAIN_M`](pkm_kinematics::parameter::LENGTH_DOMAIN_M))
+    /// or whose angle lies beyond `1e3` rad, bad
     /// interference settings, or no objective;
     /// [`DesignError::Kinematics`] with
     /// [`KinematicsError::OverBudget`](pkm_kinematics::KinematicsError::OverBudget) when
@@ -235,12 +243,12 @@ impl Prr3StudyParams {
             }
         }
         pkm_kinematics::ensure_mass("slider_mass", self.slider_mass)?;
-        let c = ensure_positive("min_inverse_condition", self.min_inverse_condition)?;
-        if c > 1.0 {
+        let (min, max) = MIN_INVERSE_CONDITION_DOMAIN;
+        if !(min..=max).contains(&self.min_inverse_condition) {
             return Err(DesignError::Parameter(ParameterError {
                 name: "min_inverse_condition",
-                value: c,
-                reason: "must be <= 1",
+                value: self.min_inverse_condition,
+                reason: "must lie between 1e-6 and 1",
             }));
         }
         pkm_kinematics::ensure_angle("orientation_range", self.orientation_range)?;
@@ -267,18 +275,23 @@ impl Prr3StudyParams {
                 reason: "must be in 0..8",
             }));
         }
+        // the centre's coordinates, either sign, within the length domain's magnitude
+        let (_, max_length) = pkm_kinematics::parameter::LENGTH_DOMAIN_M;
+        let within = |c: f64| c.abs() <= max_length;
         let home_ok = match self.home {
-            HomePosture::Fixed { x, y, phi } => x.is_finite() && y.is_finite() && phi.is_finite(),
+            HomePosture::Fixed { x, y, phi } => {
+                within(x) && within(y) && pkm_kinematics::ensure_angle("home.phi", phi).is_ok()
+            }
             HomePosture::BestConditioned { x, y, step }
             | HomePosture::MaxRegularWorkspace { x, y, step } => {
-                x.is_finite() && y.is_finite() && step > 0.0 && step.is_finite()
+                within(x) && within(y) && step > 0.0 && step.is_finite()
             }
         };
         if !home_ok {
             return Err(DesignError::Parameter(ParameterError {
                 name: "home",
                 value: f64::NAN,
-                reason: "home posture must be finite (with a positive search step)",
+                reason: "home posture needs |x|, |y| <= 1e6 m, |phi| <= 1e3 rad and a positive search step",
             }));
         }
         if let Some(s) = &self.collisions {
