@@ -56,3 +56,25 @@ fn masses_inertias_gravity_and_loads_outside_their_domains_are_refused() {
     let robot = Orthoglide::orthoglide_5axis().unwrap();
     assert_eq!(name(OrthoglideDynamics::new(robot, masses)), "m_p");
 }
+
+#[cfg(feature = "serde")]
+#[test]
+fn a_wrist_model_deserializes_through_its_constructor() {
+    use pkm_dynamics::WristDynamics;
+    let model = WristDynamics::orthoglide().unwrap();
+    let json = serde_json::to_value(model).unwrap();
+    assert_eq!(
+        serde_json::from_value::<WristDynamics>(json.clone()).unwrap(),
+        model
+    );
+    // the bodies are not stored: they follow from the parameters
+    assert!(json.get("bodies").is_none());
+    // a hand-edited link of negative mass was used as is (a negative kinetic energy)
+    let mut bad = json.clone();
+    bad["params"]["terminal"]["mass"] = serde_json::json!(-1.0);
+    let e = serde_json::from_value::<WristDynamics>(bad).unwrap_err();
+    assert!(e.to_string().contains("mass"), "{e}");
+    let mut typo = json;
+    typo["gravty"] = serde_json::json!([0.0, 0.0, 0.0]);
+    assert!(serde_json::from_value::<WristDynamics>(typo).is_err());
+}

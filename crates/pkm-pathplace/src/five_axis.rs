@@ -63,7 +63,7 @@ use crate::error::{PathPlaceError, Result, ensure_positive};
 use crate::evaluate::{
     ActuatorLog, Placement, PlacementProblem, PlacementReport, require_electric,
 };
-use crate::model::{PlacementDynamics, feed_force};
+use crate::model::{PlacementDynamics, ensure_limits, feed_force};
 use crate::path::{PathSamples, check_samples};
 use crate::variables::{PlacementVariables, placement_of};
 
@@ -192,10 +192,13 @@ pub struct Orienter<O> {
 }
 
 impl<O: OrienterDynamics> Orienter<O> {
-    /// Checks the limits (finite, > 0) and that both motors have electric constants.
+    /// Checks the limits (as [`ActuatorLimits::new`](crate::ActuatorLimits::new): rates in
+    /// [`SPEED_DOMAIN`](pkm_kinematics::parameter::SPEED_DOMAIN), torques positive within
+    /// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN)) and that both motors have
+    /// electric constants.
     ///
     /// # Errors
-    /// [`PathPlaceError::Parameter`] for a bad limit, [`PathPlaceError::Motors`] for a
+    /// [`PathPlaceError::Parameter`] for a limit out of its domain, [`PathPlaceError::Motors`] for a
     /// motor without electric constants.
     pub fn new(
         dynamics: O,
@@ -204,10 +207,11 @@ impl<O: OrienterDynamics> Orienter<O> {
         rate: [f64; 2],
         torque: [f64; 2],
     ) -> Result<Self> {
-        for (&r, &t) in rate.iter().zip(&torque) {
-            ensure_positive("orienter joint rate limit", r)?;
-            ensure_positive("orienter motor torque limit", t)?;
-        }
+        ensure_limits(
+            ["orienter joint rate limit", "orienter motor torque limit"],
+            &rate,
+            &torque,
+        )?;
         require_electric(&drives)?;
         Ok(Self {
             dynamics,

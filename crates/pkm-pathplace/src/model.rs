@@ -107,6 +107,25 @@ pkm_kinematics::deserialize_through!(
     |f| ActuatorLimits::new(f.rate, f.torque)
 );
 
+/// Checks the limits of (4.20) of a set of actuators, `names` = `[rate, torque]`: each
+/// joint rate in [`SPEED_DOMAIN`](pkm_kinematics::parameter::SPEED_DOMAIN) (m/s or rad/s),
+/// each motor torque positive and within
+/// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN) (N m).
+///
+/// # Errors
+/// [`PathPlaceError::Parameter`] naming the first limit out of its domain.
+pub(crate) fn ensure_limits(
+    [rate_name, torque_name]: [&'static str; 2],
+    rate: &[f64],
+    torque: &[f64],
+) -> Result<()> {
+    for (&r, &t) in rate.iter().zip(torque) {
+        pkm_kinematics::ensure_speed(rate_name, r)?;
+        pkm_kinematics::ensure_force(torque_name, ensure_positive(torque_name, t)?)?;
+    }
+    Ok(())
+}
+
 impl ActuatorLimits {
     /// Largest joint rate `qdot_iu` (m/s or rad/s) and motor torque `tau_iu` (N m) of each
     /// actuator.
@@ -116,13 +135,7 @@ impl ActuatorLimits {
     /// [`SPEED_DOMAIN`](pkm_kinematics::parameter::SPEED_DOMAIN) or a torque outside
     /// [`FORCE_DOMAIN`](pkm_kinematics::parameter::FORCE_DOMAIN).
     pub fn new(rate: [f64; 3], torque: [f64; 3]) -> Result<Self> {
-        for (&r, &t) in rate.iter().zip(&torque) {
-            pkm_kinematics::ensure_speed("joint rate limit", r)?;
-            pkm_kinematics::ensure_force(
-                "motor torque limit",
-                ensure_positive("motor torque limit", t)?,
-            )?;
-        }
+        ensure_limits(["joint rate limit", "motor torque limit"], &rate, &torque)?;
         Ok(Self { rate, torque })
     }
 

@@ -3,11 +3,15 @@
 //! and serialized values go through their checked constructors.
 
 use pkm_dynamics::CuttingForces;
+use pkm_dynamics::WristDynamics;
+use pkm_kinematics::WorkingMode;
 use pkm_kinematics::{KinematicsError, ResourceLimits};
 use pkm_moo::{LocalOptions, Sense};
-use pkm_pathplace::orthoglide::{FEED_RATE, orthoglide_3axis_rectangle};
+use pkm_pathplace::orthoglide::{
+    FEED_RATE, orthoglide_3axis_rectangle, orthoglide_5axis_wrist_drive,
+};
 use pkm_pathplace::{
-    ActuatorLimits, CuttingLoad, Objective, PathPlaceError, Placement, PlacementProblem,
+    ActuatorLimits, CuttingLoad, Objective, Orienter, PathPlaceError, Placement, PlacementProblem,
     place_mono, scan,
 };
 
@@ -115,6 +119,33 @@ fn limits_and_loads_outside_their_domains_are_refused_with_their_names() {
     };
     let load = CuttingLoad::new(huge, 0, nalgebra::Vector3::zeros(), nalgebra::Vector3::z());
     assert_eq!(name(load.unwrap_err()), "cutting force");
+}
+
+#[test]
+fn orienter_limits_outside_their_domains_are_refused_with_their_names() {
+    let drive = orthoglide_5axis_wrist_drive().unwrap();
+    // the name of the limit refused, or "" if the orienter is built
+    let refused_name = |rate, torque| match Orienter::new(
+        WristDynamics::orthoglide().unwrap(),
+        WorkingMode(0),
+        [drive.clone(), drive.clone()],
+        [rate, 1.0],
+        [torque, 1.0],
+    ) {
+        Err(PathPlaceError::Parameter(p)) => p.name,
+        Err(e) => panic!("{e}"),
+        Ok(_) => "",
+    };
+    // beyond the speed and force domains the limits were accepted (finite and > 0)
+    for (rate, torque, refused) in [
+        (1e300, 1.0, "orienter joint rate limit"),
+        (1e-300, 1.0, "orienter joint rate limit"),
+        (1.0, 1e300, "orienter motor torque limit"),
+        (1.0, -1.0, "orienter motor torque limit"),
+    ] {
+        assert_eq!(refused_name(rate, torque), refused, "{rate} {torque}");
+    }
+    assert_eq!(refused_name(1e4, 1e9), "");
 }
 
 #[cfg(feature = "serde")]

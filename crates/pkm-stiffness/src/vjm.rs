@@ -173,9 +173,38 @@ pub struct LegJacobians {
 /// # Ok::<(), pkm_stiffness::StiffnessError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "LegFields", into = "LegFields")
+)]
 pub struct Leg {
     elements: Vec<LegElement>,
+}
+
+/// The stored fields of a [`Leg`], checked by [`Leg::new`] on deserialization.
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct LegFields {
+    elements: Vec<LegElement>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<LegFields> for Leg {
+    type Error = StiffnessError;
+    fn try_from(f: LegFields) -> Result<Self> {
+        Self::new(f.elements)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<Leg> for LegFields {
+    fn from(leg: Leg) -> Self {
+        Self {
+            elements: leg.elements,
+        }
+    }
 }
 
 impl Leg {
@@ -404,9 +433,37 @@ pub(crate) fn smallest_relative_eigenvalue(m: &DMatrix<f64>) -> f64 {
 /// # Ok::<(), pkm_stiffness::StiffnessError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(try_from = "VjmModelFields", into = "VjmModelFields")
+)]
 pub struct VjmModel {
     legs: Vec<Leg>,
+}
+
+/// The stored fields of a [`VjmModel`], checked by [`VjmModel::new`] on deserialization
+/// (each leg by [`Leg::new`]).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct VjmModelFields {
+    legs: Vec<Leg>,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<VjmModelFields> for VjmModel {
+    type Error = StiffnessError;
+    fn try_from(f: VjmModelFields) -> Result<Self> {
+        Self::new(f.legs)
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<VjmModel> for VjmModelFields {
+    fn from(model: VjmModel) -> Self {
+        Self { legs: model.legs }
+    }
 }
 
 impl VjmModel {

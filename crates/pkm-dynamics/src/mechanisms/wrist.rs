@@ -144,17 +144,54 @@ pub mod wrist_body {
 /// terminal, distal and the two actuator rotors (bodies in the order of [`wrist_body`]), in the
 /// wrist base frame `R_1` with its origin at the wrist centre.
 ///
+/// With `serde`, the model is stored as `wrist`, `params` and `gravity`, and its bodies are
+/// rebuilt from them by [`WristDynamics::new`] on deserialization (so a hand-edited link of
+/// negative mass is refused, and the bodies cannot disagree with the parameters).
+///
 /// The rotors are thin discs (axial moment `K^m`, transverse `K^m / 2`, which never matter
 /// since a rotor only spins about its fixed axis) turning at `eta_k theta_k_dot` about `e_k`;
 /// their inertia reflected to the joint is `eta_k^2 K^mk`, the term `K^mk eta_k^2` of
 /// (3.14q-r) with erratum 6. Gravity is (A.1), `g = (0, -9.81, 0)` in `R_1`, unless changed.
 #[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(into = "WristDynamicsFields", try_from = "WristDynamicsFields")
+)]
 pub struct WristDynamics {
     wrist: SphericalWrist,
     params: WristDynamicsParams,
     bodies: [RigidBody; 6],
     gravity: Gravity,
+}
+
+/// The stored fields of a [`WristDynamics`] (the bodies follow from them).
+#[cfg(feature = "serde")]
+#[derive(serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct WristDynamicsFields {
+    wrist: SphericalWrist,
+    params: WristDynamicsParams,
+    gravity: Gravity,
+}
+
+#[cfg(feature = "serde")]
+impl TryFrom<WristDynamicsFields> for WristDynamics {
+    type Error = crate::DynamicsError;
+    fn try_from(f: WristDynamicsFields) -> Result<Self> {
+        Ok(Self::new(f.wrist, f.params)?.with_gravity(f.gravity))
+    }
+}
+
+#[cfg(feature = "serde")]
+impl From<WristDynamics> for WristDynamicsFields {
+    fn from(d: WristDynamics) -> Self {
+        Self {
+            wrist: d.wrist,
+            params: d.params,
+            gravity: d.gravity,
+        }
+    }
 }
 
 impl WristDynamics {
