@@ -2,7 +2,7 @@
 //! a finite result (each failed before its fix: `inf`/NaN inside `Ok`, a panic, or an endless
 //! loop).
 
-use pkm_dynamics::RigidBody;
+use pkm_dynamics::{DynamicsError, RigidBody};
 use pkm_fuzz::harness::non_finite_in_text;
 use pkm_kinematics::na::{Matrix3, Matrix6, Vector3};
 use pkm_kinematics::trajectory::SpeedProfile;
@@ -36,24 +36,26 @@ fn joint_rates_of_huge_velocities_are_an_overflow() {
 }
 
 #[test]
-fn a_duration_that_overflows_is_an_error() {
-    let profile = SpeedProfile::constant(1.310654625576681e-308).unwrap();
-    match profile.plan(60.78753308150939) {
-        Err(KinematicsError::Overflow { what, .. }) => assert_eq!(what, "trajectory duration"),
+fn a_speed_whose_duration_overflowed_is_refused_where_it_enters() {
+    // planned over 60.8 m, this speed gave an infinite duration; it is now outside the
+    // speed domain
+    match SpeedProfile::constant(1.310654625576681e-308) {
+        Err(KinematicsError::Parameter(p)) => assert_eq!(p.name, "V_p"),
         other => panic!("{other:?}"),
     }
 }
 
 #[test]
-fn an_inertia_near_the_largest_float_has_finite_moments() {
-    let body = RigidBody::new(
+fn an_inertia_near_the_largest_float_is_refused_where_it_enters() {
+    // its principal moments overflowed; it is now outside the inertia domain
+    match RigidBody::new(
         1.0,
         Vector3::zeros(),
         Matrix3::from_diagonal_element(f64::MAX),
-    )
-    .unwrap();
-    assert!(body.principal_moments().iter().all(|m| m.is_finite()));
-    assert!(body.inertia().iter().all(|v| v.is_finite()));
+    ) {
+        Err(DynamicsError::Parameter(p)) => assert_eq!(p.name, "inertia"),
+        other => panic!("{other:?}"),
+    }
 }
 
 #[test]
