@@ -3,10 +3,10 @@
 
 use std::path::Path;
 
-use pkm::design::{Prr3Bounds, Prr3StudyParams, WorkingModeChoice};
+use pkm::design::{MIN_INVERSE_CONDITION_DOMAIN, Prr3Bounds, Prr3StudyParams, WorkingModeChoice};
 use pkm::kinematics::ResourceLimits;
 use pkm::kinematics::parameter::{
-    DENSITY_DOMAIN_KG_PER_M3, LENGTH_DOMAIN_M, MASS_DOMAIN_KG, MODULUS_DOMAIN_PA,
+    ANGLE_DOMAIN_RAD, DENSITY_DOMAIN_KG_PER_M3, LENGTH_DOMAIN_M, MASS_DOMAIN_KG, MODULUS_DOMAIN_PA,
 };
 use pkm::stiffness::Material;
 use pkm_report::Report;
@@ -109,12 +109,18 @@ fn params(
         p.orientation_samples = c.positive_int("model.orientation_samples", v)?;
     }
     if let Some(v) = m.orientation_range_deg {
+        // the angle domain of the study's `orientation_range`, in degrees
+        let max_deg = ANGLE_DOMAIN_RAD.1.to_degrees();
         p.orientation_range = c
-            .non_negative("model.orientation_range_deg", v)?
+            .within("model.orientation_range_deg", v, (0.0, max_deg))?
             .to_radians();
     }
     if let Some(v) = m.min_inverse_condition {
-        p.min_inverse_condition = c.fraction("model.min_inverse_condition", v)?;
+        p.min_inverse_condition = c.within(
+            "model.min_inverse_condition",
+            v,
+            MIN_INVERSE_CONDITION_DOMAIN,
+        )?;
     }
     if let Some(v) = m.slider_mass_kg {
         p.slider_mass = c.within("model.slider_mass_kg", v, MASS_DOMAIN_KG)?;

@@ -379,6 +379,49 @@ pub fn place_multi<P: Placement + ?Sized>(
     })
 }
 
+/// The point count of the grid [`scan`] would evaluate, after the checks it makes before
+/// allocating anything: `counts` matches the free variables, no count is zero, the point
+/// count (an overflowing product is refused) within the work of the problem's
+/// [`resource_limits`](Placement::resource_limits) and its memory (a decision vector and a
+/// report per point) within their memory. A study calls it up front, before its other
+/// stages, for the scans it will make.
+///
+/// # Errors
+/// Those of [`scan`].
+pub fn check_scan<P: Placement + ?Sized>(problem: &P, counts: &[usize]) -> Result<usize> {
+    let vars = problem.variables().decision_variables();
+    if counts.len() != vars.len() {
+        return Err(PathPlaceError::DimensionMismatch {
+            what: "scan counts",
+            expected: vars.len(),
+            found: counts.len(),
+        });
+    }
+    if let Some(&c) = counts.iter().find(|&&c| c == 0) {
+        return Err(PathPlaceError::Parameter(ParameterError {
+            name: "scan count",
+            value: c as f64,
+            reason: "must be >= 1",
+        }));
+    }
+    let limits = problem.resource_limits();
+    let over = || KinematicsError::OverBudget {
+        what: "placements of the scan",
+        estimate: counts.iter().map(|&c| c as f64).product(),
+        limit: limits.max_work,
+        raise: pkm_kinematics::budget::RAISE,
+    };
+    let total = counts
+        .iter()
+        .try_fold(1usize, |n, &c| n.checked_mul(c))
+        .ok_or_else(over)?;
+    limits.check_work("placements of the scan", total as f64)?;
+    let per_point =
+        2.0 * decision_vector_bytes(vars.len()) + report_bytes(problem.actuator_count());
+    limits.check_memory("scan results (bytes)", total as f64 * per_point)?;
+    Ok(total)
+}
+
 /// Placements on a regular grid of the free variables, `counts[k]` points (>= 1; 1 takes the
 /// midpoint) along the `k`-th free variable, the first one varying slowest: the dense scans
 /// behind figs. 4.13-4.16. Each entry is the decision vector and the report, or the error
@@ -398,21 +441,8 @@ pub fn scan<P: Placement + ?Sized>(
     problem: &P,
     counts: &[usize],
 ) -> Result<Vec<(Vec<f64>, Result<PlacementReport>)>> {
+    let total = check_scan(problem, counts)?;
     let vars = problem.variables().decision_variables();
-    if counts.len() != vars.len() {
-        return Err(PathPlaceError::DimensionMismatch {
-            what: "scan counts",
-            expected: vars.len(),
-            found: counts.len(),
-        });
-    }
-    if let Some(&c) = counts.iter().find(|&&c| c == 0) {
-        return Err(PathPlaceError::Parameter(ParameterError {
-            name: "scan count",
-            value: c as f64,
-            reason: "must be >= 1",
-        }));
-    }
     let axes: Vec<Vec<f64>> = vars
         .iter()
         .zip(counts)
@@ -426,21 +456,6 @@ pub fn scan<P: Placement + ?Sized>(
             }
         })
         .collect();
-    let limits = problem.resource_limits();
-    let over = || KinematicsError::OverBudget {
-        what: "placements of the scan",
-        estimate: counts.iter().map(|&c| c as f64).product(),
-        limit: limits.max_work,
-        raise: pkm_kinematics::budget::RAISE,
-    };
-    let total = counts
-        .iter()
-        .try_fold(1usize, |n, &c| n.checked_mul(c))
-        .ok_or_else(over)?;
-    limits.check_work("placements of the scan", total as f64)?;
-    let per_point =
-        2.0 * decision_vector_bytes(vars.len()) + report_bytes(problem.actuator_count());
-    limits.check_memory("scan results (bytes)", total as f64 * per_point)?;
     let points: Vec<Vec<f64>> = (0..total)
         .map(|mut index| {
             let mut x = vec![0.0; axes.len()];

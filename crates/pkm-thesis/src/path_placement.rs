@@ -29,7 +29,7 @@ use pkm_report::{Report, markdown_table, relative_difference};
 use pkm_pathplace::orthoglide::{FEED_RATE, STUDY_REGENERATION, orthoglide_3axis_rectangle};
 use pkm_pathplace::{
     Bound, MonoResult, MultiResult, Objective, PlacementProblem, PlacementReport,
-    PlacementVariables, VARIABLE_NAMES, place_mono, place_multi, scan,
+    PlacementVariables, VARIABLE_NAMES, check_scan, place_mono, place_multi, scan,
 };
 
 use crate::beyond::{self, BeyondResults};
@@ -365,7 +365,7 @@ pub fn energy_maps(
     limits: ResourceLimits,
     observer: Observer<'_>,
 ) -> Result<Vec<EnergyMap>> {
-    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?.with_resource_limits(limits);
+    let problem = maps_rectangle(limits)?;
     let specs: [(&str, &str, [usize; 2], [f64; 6]); 4] = [
         (
             "fig_4_13",
@@ -401,6 +401,40 @@ pub fn energy_maps(
     Ok(maps)
 }
 
+/// The problem of a map: the variables `axes` free within the bounds of `problem`, the
+/// others fixed at `base`.
+fn map_problem(
+    problem: &PlacementProblem<OrthoglideDynamics>,
+    axes: [usize; 2],
+    base: [f64; 6],
+) -> Result<PlacementProblem<OrthoglideDynamics>> {
+    let bounds = problem.variables().bounds();
+    let mut map_bounds = base.map(Bound::Fixed);
+    for a in axes {
+        map_bounds[a] = bounds[a];
+    }
+    Ok(problem
+        .clone()
+        .with_variables(PlacementVariables::new(map_bounds)?))
+}
+
+/// The maps' problem: the rectangle of figs. 4.13-4.16 within `limits`.
+fn maps_rectangle(limits: ResourceLimits) -> Result<PlacementProblem<OrthoglideDynamics>> {
+    Ok(orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?.with_resource_limits(limits))
+}
+
+/// Checks, before any stage runs, that a map of `resolution` points per axis is within
+/// `limits` ([`check_scan`] of one map: the four have two free variables each), so that a
+/// resolution beyond them is refused before Table 4.4 is computed rather than after.
+///
+/// # Errors
+/// Those of [`check_scan`].
+pub fn check_maps(resolution: usize, limits: ResourceLimits) -> Result<()> {
+    let problem = map_problem(&maps_rectangle(limits)?, [0, 2], [0.0; 6])?;
+    check_scan(&problem, &[resolution, resolution])?;
+    Ok(())
+}
+
 /// One map: the variables `axes` free within the problem's bounds, the others fixed at
 /// `base`.
 fn energy_map(
@@ -411,14 +445,7 @@ fn energy_map(
     base: [f64; 6],
     resolution: usize,
 ) -> Result<EnergyMap> {
-    let bounds = problem.variables().bounds();
-    let mut map_bounds = base.map(Bound::Fixed);
-    for a in axes {
-        map_bounds[a] = bounds[a];
-    }
-    let problem = problem
-        .clone()
-        .with_variables(PlacementVariables::new(map_bounds)?);
+    let problem = map_problem(problem, axes, base)?;
     let grid = scan(&problem, &[resolution, resolution])?;
     let mode = problem.regeneration();
     // the first axis varies slowest: grid[i * resolution + j] is (xs[i], ys[j])
@@ -449,9 +476,10 @@ fn energy_map(
 /// motor resistance ([`crate::fitted_motor::run`], the same budget and seed).
 ///
 /// # Errors
-/// Those of [`table_4_4`], [`table_4_6`], [`energy_maps`], [`crate::beyond::run`] and
+/// Those of [`check_maps`] (before anything runs), [`table_4_4`], [`table_4_6`], [`energy_maps`], [`crate::beyond::run`] and
 /// [`crate::fitted_motor::run`].
 pub fn run(params: &StudyParams, observer: Observer<'_>) -> Result<StudyResults> {
+    check_maps(params.budget.map_resolution, params.budget.limits)?;
     let table_4_4 = table_4_4(&params.widths, &params.budget, params.seed, observer)?;
     notify(observer, Stage::Table46, 0, 1);
     let (table_4_6, at_thesis_placements) = table_4_6(&params.budget, params.seed)?;

@@ -28,3 +28,35 @@ fn a_huge_sample_count_is_refused_before_allocating() {
         other => panic!("{:?}", other.map(|c| c.len())),
     }
 }
+
+#[test]
+fn a_map_resolution_beyond_the_limits_is_refused_before_table_4_4() {
+    use pkm_thesis::path_placement::{StudyBudget, StudyParams, run};
+    // 1e11 starts would be refused by Table 4.4's first search: the maps' check comes first
+    let params = StudyParams {
+        budget: StudyBudget {
+            starts: 100_000_000_000,
+            map_resolution: 100_000,
+            ..StudyBudget::QUICK
+        },
+        widths: vec![0.03],
+        ..StudyParams::default()
+    };
+    match run(&params, None) {
+        Err(ThesisError::PathPlace(e)) => match *e {
+            pkm_pathplace::PathPlaceError::Kinematics(KinematicsError::OverBudget {
+                what,
+                estimate,
+                ..
+            }) => {
+                assert_eq!(what, "placements of the scan");
+                assert_eq!(estimate, 1e10);
+            }
+            e => panic!("{e}"),
+        },
+        other => panic!("{other:?}"),
+    }
+    // within the limits, the check passes
+    let b = StudyBudget::THESIS;
+    assert!(pkm_thesis::path_placement::check_maps(b.map_resolution, b.limits).is_ok());
+}
