@@ -2,15 +2,16 @@
 //! 5-axis placement problems evaluated at adversarial placements, scans and the mono-objective
 //! search on tiny budgets. Each call: no panic, no hang, finite-or-error.
 //!
-//! Kept out of these tests until `scan` checks its grid against a work budget (issue 19,
-//! item 3, the other half of this work): grids of more than a few points per variable
-//! (`scan(&p, &[65536; 4])` overflows the product of the counts).
+//! The scans run within a work limit of 64 placements, so that a grid of any size (up to
+//! `usize::MAX` points per variable, whose product overflows) is refused before it is
+//! allocated or stays small enough for the time box.
 
 // the closures return the crate's own (large) error type, as its entry points do
 #![allow(clippy::result_large_err)]
 
 use pkm_fuzz::strategies::{around, float, near, positive, small_size, vec3};
 use pkm_fuzz::{check, config};
+use pkm_kinematics::ResourceLimits;
 use pkm_kinematics::na::Vector3;
 use pkm_moo::LocalOptions;
 use pkm_pathplace::orthoglide::{orthoglide_3axis_rectangle, orthoglide_5axis_problem};
@@ -96,7 +97,10 @@ proptest! {
 
     #[test]
     fn scans_and_mono_placement(
-        counts in prop::collection::vec(small_size(2), 0..6),
+        counts in prop::collection::vec(
+            prop_oneof![4 => small_size(2), 1 => Just(65536_usize), 1 => any::<usize>()],
+            0..6,
+        ),
         objective in 0_usize..4,
         starts in small_size(2),
         options in (0_usize..20, float(), float(), float(), 0_usize..3),
@@ -106,7 +110,8 @@ proptest! {
         };
         let c = counts.clone();
         check("scan", &counts, move || {
-            let problem = orthoglide_3axis_rectangle(0.03, 0.06, 0.66)?;
+            let limits = ResourceLimits { max_work: 64, ..ResourceLimits::DEFAULT };
+            let problem = orthoglide_3axis_rectangle(0.03, 0.06, 0.66)?.with_resource_limits(limits);
             scan(&problem, &c).map(reports)
         })?;
         let options = LocalOptions {
