@@ -2,14 +2,15 @@
 //! vectors, the synthesis' assessment and a tiny NSGA-II run. Each call: no panic, no hang,
 //! finite-or-error (an evaluation is never an error: its values are checked whole).
 //!
-//! Kept out of these tests until the study checks them against a work budget (issue 19,
-//! item 3, the parameter domains and budgets of the constructors): `relative_step` below
-//! `0.05` and `orientation_samples` above 8, which make one evaluation arbitrarily long
-//! (`relative_step = 1e-9` runs until the memory is exhausted).
+//! The resolutions (`relative_step`, `orientation_samples`) range down to `1e-9` and up to
+//! `1e9`; the studies run within a work limit of one evaluation at `relative_step = 0.05`
+//! and 8 orientation samples, so that a finer one is refused by the study's budget check
+//! before it runs, and an accepted one stays within the time box.
 
 use pkm_design::{HomePosture, Prr3Objective, Prr3Study, Prr3StudyParams, Synthesis};
 use pkm_fuzz::strategies::{around, float, near, positive};
 use pkm_fuzz::{check, check_value, config};
+use pkm_kinematics::ResourceLimits;
 use proptest::prelude::*;
 
 /// Study parameters with adversarial physical values and a bounded amount of work.
@@ -18,8 +19,8 @@ fn params() -> impl Strategy<Value = Prr3StudyParams> {
         near(0.34),
         near(0.1),
         near(0.35),
-        1_usize..=8,
-        0.05..0.5_f64,
+        prop_oneof![4 => 1_usize..=8, 1 => 9_usize..=1_000_000_000],
+        prop_oneof![4 => 0.05..0.5_f64, 1 => 1e-9..0.05_f64],
         prop::option::of((around(-0.1, 0.1), around(-0.1, 0.1), float())),
         any::<bool>(),
     )
@@ -54,10 +55,26 @@ fn params() -> impl Strategy<Value = Prr3StudyParams> {
                     } else {
                         vec![Prr3Objective::MovingMass, Prr3Objective::WorkspaceRadius]
                     },
+                    limits: work_limit(),
                     ..Prr3StudyParams::default()
                 }
             },
         )
+}
+
+/// The work of one evaluation at the coarsest resolution the tests accept
+/// (`relative_step = 0.05`, 8 orientation samples, the default home search).
+fn work_limit() -> ResourceLimits {
+    let coarsest = Prr3StudyParams {
+        relative_step: 0.05,
+        orientation_samples: 8,
+        ..Prr3StudyParams::default()
+    };
+    let (_, work) = coarsest.evaluation_estimate();
+    ResourceLimits {
+        max_work: work.ceil() as usize,
+        ..ResourceLimits::DEFAULT
+    }
 }
 
 /// A design vector `[R, r, L_b, r_j, r_p]` near design I of Table 2.4 (r_j = 0.026 m,
