@@ -2,14 +2,15 @@
 //! vectors, the synthesis' assessment and a tiny NSGA-II run. Each call: no panic, no hang,
 //! finite-or-error (an evaluation is never an error: its values are checked whole).
 //!
-//! Kept out of these tests until the study checks them against a work budget (issue 19,
-//! item 3, the parameter domains and budgets of the constructors): `relative_step` below
-//! `0.05` and `orientation_samples` above 8, which make one evaluation arbitrarily long
-//! (`relative_step = 1e-9` runs until the memory is exhausted).
+//! The resolutions (`relative_step`, `orientation_samples`) range down to `1e-9` and up to
+//! `1e9`; the studies run within a work limit of one evaluation at `relative_step = 0.05`
+//! and 8 orientation samples, so that a finer one is refused by the study's budget check
+//! before it runs, and an accepted one stays within the time box.
 
 use pkm_design::{HomePosture, Prr3Objective, Prr3Study, Prr3StudyParams, Synthesis};
-use pkm_fuzz::strategies::{accepted_beyond, around, float, near, positive};
+use pkm_fuzz::strategies::{around, float, near, positive};
 use pkm_fuzz::{check, check_value, config};
+use pkm_kinematics::ResourceLimits;
 use proptest::prelude::*;
 
 /// Study parameters with adversarial physical values and a bounded amount of work.
@@ -18,8 +19,8 @@ fn params() -> impl Strategy<Value = Prr3StudyParams> {
         near(0.34),
         near(0.1),
         near(0.35),
-        1_usize..=8,
-        0.05..0.5_f64,
+        prop_oneof![4 => 1_usize..=8, 1 => 9_usize..=1_000_000_000],
+        prop_oneof![4 => 0.05..0.5_f64, 1 => 1e-9..0.05_f64],
         prop::option::of((around(-0.1, 0.1), around(-0.1, 0.1), float())),
         any::<bool>(),
     )
@@ -54,10 +55,26 @@ fn params() -> impl Strategy<Value = Prr3StudyParams> {
                     } else {
                         vec![Prr3Objective::MovingMass, Prr3Objective::WorkspaceRadius]
                     },
+                    limits: work_limit(),
                     ..Prr3StudyParams::default()
                 }
             },
         )
+}
+
+/// The work of one evaluation at the coarsest resolution the tests accept
+/// (`relative_step = 0.05`, 8 orientation samples, the default home search).
+fn work_limit() -> ResourceLimits {
+    let coarsest = Prr3StudyParams {
+        relative_step: 0.05,
+        orientation_samples: 8,
+        ..Prr3StudyParams::default()
+    };
+    let (_, work) = coarsest.evaluation_estimate();
+    ResourceLimits {
+        max_work: work.ceil() as usize,
+        ..ResourceLimits::DEFAULT
+    }
 }
 
 /// A design vector `[R, r, L_b, r_j, r_p]` near design I of Table 2.4 (r_j = 0.026 m,
@@ -74,15 +91,6 @@ proptest! {
 
     #[test]
     fn prr3_study(params in params(), x in design()) {
-        // Kept out until the slider mass has a domain (issue 19, item 2):
-        // `Prr3StudyParams { slider_mass: 1e308, .. }` is accepted and the moving mass is inf.
-        // Likewise `min_inverse_condition: 1e-300`, which makes g3 -inf.
-        prop_assume!(!accepted_beyond(params.slider_mass, 1e-9, 1e9));
-        prop_assume!(!accepted_beyond(params.min_inverse_condition, 1e-6, 1.0));
-        // Likewise a fixed home posture at y = 1e308 m, which makes g2 inf.
-        if let HomePosture::Fixed { x, y, .. } = params.home {
-            prop_assume!(x.abs() <= 1e6 && y.abs() <= 1e6);
-        }
         let p = params.clone();
         check("Prr3Study::new", &params, move || Prr3Study::new(p).map(|s| s.dimension()))?;
         let Ok(study) = Prr3Study::new(params.clone()) else { return Ok(()) };
@@ -103,8 +111,6 @@ proptest! {
 
     #[test]
     fn tiny_synthesis(params in params(), pop in 1_usize..6, generations in 0_usize..3) {
-        // as in `prr3_study`
-        prop_assume!(!accepted_beyond(params.slider_mass, 1e-9, 1e9));
         let params = Prr3StudyParams { relative_step: params.relative_step.max(0.2), ..params };
         let input = (params.clone(), pop, generations);
         check("Synthesis::run_nsga2", &input, move || {
