@@ -3,6 +3,8 @@
 //! local optimizer, reference directions, indicators, non-dominated sorting and the decision
 //! aids. Each call: no panic, no hang, finite-or-error.
 
+mod common;
+
 use pkm_fuzz::strategies::{float, near, positive, size, small_size};
 use pkm_fuzz::{check, check_value, config};
 use pkm_moo::decision::{
@@ -11,9 +13,9 @@ use pkm_moo::decision::{
 use pkm_moo::indicators::{gd, gd_plus, igd, igd_plus};
 use pkm_moo::sorting::{crowding_distance, non_dominated_sort};
 use pkm_moo::{
-    Algorithm, Decomposition, Evaluation, EvaluationError, LocalOptimizer, LocalOptions, Moead,
-    Nsga2, Nsga3, OptimizationResult, PolynomialMutation, Problem, Sbx, SmsEmoa, Termination,
-    Variable, das_dennis, hypervolume, minimize,
+    Algorithm, Decomposition, Evaluation, EvaluationError, LocalOptimizer, Moead, Nsga2, Nsga3,
+    OptimizationResult, PolynomialMutation, Problem, Sbx, SmsEmoa, Termination, Variable,
+    das_dennis, hypervolume, minimize,
 };
 use proptest::prelude::*;
 
@@ -158,17 +160,10 @@ proptest! {
     #[test]
     fn local_optimizer(
         problem in scaled(),
-        options in (0_usize..200, float(), float(), float(), 0_usize..5),
+        options in common::local_options(200, 5),
         x0 in prop::collection::vec(float(), 1..4),
         starts in small_size(3),
     ) {
-        let options = LocalOptions {
-            max_evaluations: options.0,
-            feasibility_tol: options.1,
-            tol: options.2,
-            initial_step: options.3,
-            outer_iterations: options.4,
-        };
         let summary = |r: pkm_moo::LocalResult| {
             (r.optimum.map(|i| (i.x, i.f, i.g)), r.n_evaluations, r.n_failed)
         };

@@ -9,11 +9,12 @@
 // the closures return the crate's own (large) error type, as its entry points do
 #![allow(clippy::result_large_err)]
 
+mod common;
+
 use pkm_fuzz::strategies::{around, float, near, positive, small_size, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::ResourceLimits;
 use pkm_kinematics::na::Vector3;
-use pkm_moo::LocalOptions;
 use pkm_pathplace::orthoglide::{orthoglide_3axis_rectangle, orthoglide_5axis_problem};
 use pkm_pathplace::{
     ActuatorLimits, Bound, Objective, PathSamples, Placement, PlacementVariables, Sense, ToolPath,
@@ -103,7 +104,7 @@ proptest! {
         ),
         objective in 0_usize..4,
         starts in small_size(2),
-        options in (0_usize..20, float(), float(), float(), 0_usize..3),
+        options in common::local_options(20, 3),
     ) {
         let reports = |grid: Vec<(Vec<f64>, pkm_pathplace::Result<pkm_pathplace::PlacementReport>)>| {
             grid.into_iter().filter_map(|(x, r)| r.ok().map(|r| (x, r))).collect::<Vec<_>>()
@@ -114,13 +115,6 @@ proptest! {
             let problem = orthoglide_3axis_rectangle(0.03, 0.06, 0.66)?.with_resource_limits(limits);
             scan(&problem, &c).map(reports)
         })?;
-        let options = LocalOptions {
-            max_evaluations: options.0,
-            feasibility_tol: options.1,
-            tol: options.2,
-            initial_step: options.3,
-            outer_iterations: options.4,
-        };
         let objective = Objective::ALL[objective];
         check("place_mono", &(objective, starts, options), move || {
             let problem = orthoglide_3axis_rectangle(0.03, 0.06, 0.66)?;
