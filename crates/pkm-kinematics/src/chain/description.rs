@@ -3,6 +3,7 @@
 
 use std::collections::BTreeMap;
 
+use super::link::LinkDescription;
 #[cfg(feature = "serde")]
 use crate::error::KinematicsError;
 use crate::error::Result;
@@ -145,6 +146,20 @@ pub struct JointDescription {
     /// Fixed placement of the next joint's frame in the frame moved by this joint.
     #[cfg_attr(feature = "serde", serde(default))]
     pub to_next: Placement,
+    /// The body this joint carries up to the next joint (for dynamics and stiffness; see
+    /// [`link`](super::link)).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub link: Option<LinkDescription>,
+    /// Stiffness of the actuator (actuated joint) or of a joint spring (passive joint), per
+    /// coordinate (N/m or N m/rad); none: a rigid actuator, a free passive joint.
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub stiffness: Option<Value>,
+    /// Distance between the two long sides of a parallelogram along its hinge axis (m).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub width: Option<Value>,
+    /// The body of each long side of a parallelogram (needs `width`).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub bars: Option<LinkDescription>,
 }
 
 impl JointDescription {
@@ -159,6 +174,10 @@ impl JointDescription {
             actuated: false,
             limits: None,
             to_next: Placement::default(),
+            link: None,
+            stiffness: None,
+            width: None,
+            bars: None,
         }
     }
 }
@@ -203,6 +222,10 @@ pub struct LegDescription {
     /// Symmetric copies of this leg (none: one leg).
     #[cfg_attr(feature = "serde", serde(default))]
     pub symmetry: Option<Symmetry>,
+    /// The part of the platform that the leg's end carries (in the leg's end frame; see
+    /// [`link`](super::link)).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub platform_link: Option<LinkDescription>,
 }
 
 /// The operational coordinates `x` of the platform frame in the base frame.
@@ -289,6 +312,9 @@ pub struct MechanismDescription {
     pub operational: OperationalDescription,
     /// The legs, in order (a leg with a [`Symmetry`] counts as its copies, consecutively).
     pub legs: Vec<LegDescription>,
+    /// The platform's own body, in the platform frame (see [`link`](super::link)).
+    #[cfg_attr(feature = "serde", serde(default))]
+    pub platform: Option<LinkDescription>,
 }
 
 impl MechanismDescription {

@@ -5,6 +5,7 @@ use nalgebra::{
     Isometry3, Matrix6, SMatrix, SymmetricEigen, Translation3, UnitQuaternion, Vector3,
 };
 
+use super::link::{Link, ParallelogramBars};
 use super::model::MAX_LEG_COORDINATES as MAX;
 use super::space::Twist;
 use crate::linalg::solve;
@@ -121,12 +122,23 @@ pub(crate) struct Actuation {
     pub(crate) force: Vector3<f64>,
 }
 
+/// The bodies and the stiffness of one described joint, evaluated.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct JointData {
+    pub(crate) link: Option<Link>,
+    pub(crate) stiffness: Option<f64>,
+    pub(crate) bars: Option<ParallelogramBars>,
+}
+
 /// One leg of a [`ChainModel`](super::ChainModel), with every formula evaluated.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Leg {
     pub(crate) name: Option<String>,
     pub(crate) base: Isometry3<f64>,
     pub(crate) coordinates: Vec<Coordinate>,
+    /// Per described joint (including a final S), its bodies and stiffness.
+    pub(crate) joints: Vec<JointData>,
+    pub(crate) platform_link: Option<Link>,
     pub(crate) actuated: usize,
     pub(crate) kind: CoordinateKind,
     pub(crate) limits: (f64, f64),
@@ -177,6 +189,57 @@ impl Leg {
     #[must_use]
     pub fn joint_of(&self, k: usize) -> usize {
         self.coordinates[k].joint
+    }
+
+    /// Number of described joints of the leg (a final S included).
+    #[must_use]
+    pub fn joint_count(&self) -> usize {
+        self.joints.len()
+    }
+
+    /// The coordinates of described joint `joint` (empty for a final S, two for U and C).
+    #[must_use]
+    pub fn coordinates_of_joint(&self, joint: usize) -> std::ops::Range<usize> {
+        let first = self.coordinates.iter().position(|c| c.joint == joint);
+        match first {
+            Some(first) => {
+                let count = self.coordinates[first..]
+                    .iter()
+                    .take_while(|c| c.joint == joint)
+                    .count();
+                first..first + count
+            }
+            None => self.coordinates.len()..self.coordinates.len(),
+        }
+    }
+
+    /// The body that described joint `joint` carries (frame: the joint's frame after its
+    /// motion, see [`link`](super::link)), if the description gives one.
+    #[must_use]
+    pub fn link(&self, joint: usize) -> Option<&Link> {
+        self.joints.get(joint).and_then(|j| j.link.as_ref())
+    }
+
+    /// The stiffness of described joint `joint` (N/m or N m/rad per coordinate): the
+    /// actuator's for the actuated joint, a spring's for a passive one; none: rigid actuator,
+    /// free passive joint.
+    #[must_use]
+    pub fn joint_stiffness(&self, joint: usize) -> Option<f64> {
+        self.joints.get(joint).and_then(|j| j.stiffness)
+    }
+
+    /// The long sides of described joint `joint` if it is a parallelogram whose description
+    /// gives them.
+    #[must_use]
+    pub fn parallelogram_bars(&self, joint: usize) -> Option<&ParallelogramBars> {
+        self.joints.get(joint).and_then(|j| j.bars.as_ref())
+    }
+
+    /// The part of the platform that the leg's end carries (frame: the leg's end frame), if
+    /// the description gives one.
+    #[must_use]
+    pub fn platform_link(&self) -> Option<&Link> {
+        self.platform_link.as_ref()
     }
 
     /// Whether coordinate `k` is an angle (R, Pa, the rotations of U and C).

@@ -75,6 +75,7 @@ mod arc;
 mod description;
 mod expr;
 mod leg;
+pub mod link;
 mod mechanism;
 mod model;
 mod planar;
@@ -86,5 +87,9 @@ pub use description::{
     OperationalDescription, OperationalSpace, Placement, Symmetry, Value, Vec3, zero3,
 };
 pub use leg::{Leg, LegCoordinates};
+pub use link::{
+    BeamDescription, Link, LinkBeam, LinkDescription, MaterialDescription, MaterialProperties,
+    MaterialValues, ParallelogramBars, Section, SectionDescription,
+};
 pub use mechanism::ChainMechanism;
 pub use model::{ChainModel, MAX_DESCRIPTION_BYTES, MAX_LEG_COORDINATES};

@@ -9,7 +9,11 @@ use super::description::{
     Value, Vec3,
 };
 use super::expr::Expr;
-use super::leg::{Coordinate, Leg, Motion};
+use super::leg::{Coordinate, JointData, Leg, Motion};
+use super::link::{
+    Link, LinkBeam, LinkDescription, MaterialDescription, MaterialProperties, ParallelogramBars,
+    Section, SectionDescription,
+};
 use crate::error::{KinematicsError, Result};
 use crate::mechanism::CoordinateKind;
 
@@ -49,6 +53,7 @@ pub struct ChainModel {
     home: Vec<f64>,
     search_radius: f64,
     legs: Vec<Leg>,
+    platform: Option<Link>,
 }
 
 impl TryFrom<MechanismDescription> for ChainModel {
@@ -119,6 +124,182 @@ impl Evaluator<'_> {
             Ok(a / norm)
         } else {
             Err(at.error(field, "the axis is the zero vector"))
+        }
+    }
+
+    /// A value checked by one of the [`parameter`](crate::parameter) domains.
+    fn checked(
+        &self,
+        v: &Value,
+        at: At,
+        field: &str,
+        domain: fn(&'static str, f64) -> std::result::Result<f64, crate::ParameterError>,
+    ) -> Result<f64> {
+        let x = self.value(v, at, field)?;
+        domain("value", x).map_err(|e| at.error(field, format!("{x}: {}", e.reason)))
+    }
+
+    /// The body `link` (field name `field`), whose beams end by default at `default_to`.
+    fn link(
+        &self,
+        link: &LinkDescription,
+        at: At,
+        field: &str,
+        default_to: Option<Vector3<f64>>,
+    ) -> Result<Link> {
+        use crate::parameter::{ensure_inertia, ensure_mass};
+        let mass = match &link.mass {
+            Some(m) => self.checked(m, at, &format!("{field}.mass"), ensure_mass)?,
+            None => 0.0,
+        };
+        let centre_of_mass = match &link.centre_of_mass {
+            Some(c) => self.vector(c, at, &format!("{field}.centre_of_mass"))?,
+            None => Vector3::zeros(),
+        };
+        let inertia = match &link.inertia {
+            None => nalgebra::Matrix3::zeros(),
+            Some(values) => {
+                let f = format!("{field}.inertia");
+                let mut i = [0.0; 6];
+                for (k, v) in values.iter().enumerate() {
+                    i[k] = if k < 3 {
+                        self.checked(v, at, &f, ensure_inertia)?
+                    } else {
+                        let x = self.value(v, at, &f)?;
+                        ensure_inertia("value", x.abs())
+                            .map_err(|e| at.error(&f, format!("{x}: {}", e.reason)))?;
+                        x
+                    };
+                }
+                let [xx, yy, zz, xy, xz, yz] = i;
+                nalgebra::Matrix3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+            }
+        };
+        let beams = link
+            .beams
+            .iter()
+            .enumerate()
+            .map(|(k, beam)| {
+                let f = format!("{field}.beams[{k}]");
+                let from = self.vector(&beam.from, at, &format!("{f}.from"))?;
+                let to = match (&beam.to, default_to) {
+                    (Some(to), _) => self.vector(to, at, &format!("{f}.to"))?,
+                    (None, Some(to)) => to,
+                    (None, None) => return Err(at.error(&format!("{f}.to"), "needs an end point")),
+                };
+                let axis = to - from;
+                let length = axis.norm();
+                crate::parameter::ensure_length("value", length).map_err(|e| {
+                    at.error(
+                        &format!("{f}.to"),
+                        format!("beam length {length}: {}", e.reason),
+                    )
+                })?;
+                let axis = axis / length;
+                let hint = match &beam.section_y {
+                    Some(y) => self.vector(y, at, &format!("{f}.section_y"))?,
+                    None => {
+                        // any normal: the base axis least aligned with the beam
+                        let k = axis.iamin();
+                        Vector3::ith(k, 1.0)
+                    }
+                };
+                let y = hint - axis * axis.dot(&hint);
+                let norm = y.norm();
+                if norm <= 1e-9 * hint.norm() {
+                    return Err(at.error(&format!("{f}.section_y"), "parallel to the beam"));
+                }
+                Ok(LinkBeam {
+                    from,
+                    to,
+                    section_y: y / norm,
+                    section: self.section(&beam.section, at, &format!("{f}.section"))?,
+                    material: self.material(&beam.material, at, &format!("{f}.material"))?,
+                })
+            })
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Link {
+            mass,
+            centre_of_mass,
+            inertia,
+            beams,
+            rigid: link.rigid,
+        })
+    }
+
+    fn section(&self, section: &SectionDescription, at: At, field: &str) -> Result<Section> {
+        use crate::parameter::ensure_length;
+        let length =
+            |v: &Value, name: &str| self.checked(v, at, &format!("{field}.{name}"), ensure_length);
+        Ok(match section {
+            SectionDescription::Circle { radius } => Section::Circle {
+                radius: length(radius, "radius")?,
+            },
+            SectionDescription::Tube {
+                outer_radius,
+                inner_radius,
+            } => {
+                let (outer, inner) = (
+                    length(outer_radius, "outer_radius")?,
+                    length(inner_radius, "inner_radius")?,
+                );
+                if inner >= outer {
+                    return Err(at.error(
+                        &format!("{field}.inner_radius"),
+                        format!("{inner} is not below the outer radius {outer}"),
+                    ));
+                }
+                Section::Tube {
+                    outer_radius: outer,
+                    inner_radius: inner,
+                }
+            }
+            SectionDescription::Rectangle { width, height } => Section::Rectangle {
+                width: length(width, "width")?,
+                height: length(height, "height")?,
+            },
+        })
+    }
+
+    fn material(
+        &self,
+        material: &MaterialDescription,
+        at: At,
+        field: &str,
+    ) -> Result<MaterialProperties> {
+        use crate::parameter::{ensure_density, ensure_modulus};
+        match material {
+            MaterialDescription::Named(name) => MaterialProperties::named(name).ok_or_else(|| {
+                at.error(
+                    field,
+                    format!("unknown material `{name}` (known: steel, aluminium)"),
+                )
+            }),
+            MaterialDescription::Properties(m) => {
+                let e = self.checked(
+                    &m.youngs_modulus,
+                    at,
+                    &format!("{field}.youngs_modulus"),
+                    ensure_modulus,
+                )?;
+                let nu = self.value(&m.poisson_ratio, at, &format!("{field}.poisson_ratio"))?;
+                if !(nu > -1.0 && nu < 0.5) {
+                    return Err(at.error(
+                        &format!("{field}.poisson_ratio"),
+                        format!("{nu} is outside (-1, 0.5)"),
+                    ));
+                }
+                Ok(MaterialProperties {
+                    youngs_modulus: e,
+                    shear_modulus: e / (2.0 * (1.0 + nu)),
+                    density: self.checked(
+                        &m.density,
+                        at,
+                        &format!("{field}.density"),
+                        ensure_density,
+                    )?,
+                })
+            }
         }
     }
 
@@ -228,6 +409,10 @@ impl ChainModel {
                 .map(Leg::reach_bound)
                 .fold(characteristic_length, f64::max),
         };
+        let platform = match &description.platform {
+            Some(link) => Some(eval.link(link, top, "platform", None)?),
+            None => None,
+        };
         let model = Self {
             description,
             space,
@@ -235,6 +420,7 @@ impl ChainModel {
             home,
             search_radius,
             legs,
+            platform,
         };
         let home_pose = space.pose(&model.home);
         for (index, leg) in model.legs.iter().enumerate() {
@@ -309,6 +495,13 @@ impl ChainModel {
     pub fn legs(&self) -> &[Leg] {
         &self.legs
     }
+
+    /// The platform's own body (platform frame), if the description gives one; the legs'
+    /// [`platform_link`](Leg::platform_link)s belong to the platform too.
+    #[must_use]
+    pub fn platform_body(&self) -> Option<&Link> {
+        self.platform.as_ref()
+    }
 }
 
 #[cfg(feature = "serde")]
@@ -380,6 +573,7 @@ fn compile_leg(
     let mut actuated = None;
     let mut limits = (f64::NEG_INFINITY, f64::INFINITY);
     let mut spherical_end = false;
+    let mut joints: Vec<JointData> = Vec::with_capacity(leg.joints.len());
     let last = leg.joints.len().checked_sub(1);
     if last.is_none() {
         return Err(at_leg.error("joints", "a leg needs at least one joint"));
@@ -457,6 +651,7 @@ fn compile_leg(
                 joint: j,
             });
         }
+        joints.push(compile_bodies(eval, joint, at, &to_next)?);
         if joint.actuated {
             if actuated.is_some() {
                 return Err(at.error("actuated", "a leg has exactly one actuated joint"));
@@ -492,10 +687,21 @@ fn compile_leg(
         Motion::Prismatic(_) => CoordinateKind::Linear,
         _ => CoordinateKind::Angular,
     };
+    let platform_link = match &leg.platform_link {
+        Some(link) => Some(eval.link(
+            link,
+            at_leg,
+            "platform_link",
+            Some(attachment.inverse_transform_vector(&-attachment.translation.vector)),
+        )?),
+        None => None,
+    };
     Ok(Leg {
         name: leg.name.clone(),
         base,
         coordinates,
+        joints,
+        platform_link,
         actuated,
         kind,
         limits,
@@ -505,17 +711,60 @@ fn compile_leg(
     })
 }
 
+/// The bodies and the stiffness of one joint.
+fn compile_bodies(
+    eval: &Evaluator<'_>,
+    joint: &JointDescription,
+    at: At,
+    to_next: &Isometry3<f64>,
+) -> Result<JointData> {
+    let link = match &joint.link {
+        Some(link) => Some(eval.link(link, at, "link", Some(to_next.translation.vector))?),
+        None => None,
+    };
+    let stiffness = match &joint.stiffness {
+        Some(k) => Some(eval.checked(k, at, "stiffness", crate::parameter::ensure_stiffness)?),
+        None => None,
+    };
+    let bars = match (&joint.width, &joint.bars) {
+        (Some(width), Some(bars)) => {
+            let width = eval.checked(width, at, "width", crate::parameter::ensure_length)?;
+            let bar = joint
+                .bar
+                .as_ref()
+                .map(|b| eval.vector(b, at, "bar"))
+                .transpose()?;
+            Some(ParallelogramBars {
+                width,
+                bar: eval.link(bars, at, "bars", bar)?,
+            })
+        }
+        (None, Some(_)) => return Err(at.error("width", "the bars of a Pa joint need its width")),
+        (Some(_), None) => return Err(at.error("bars", "a width without the bars' body")),
+        (None, None) => None,
+    };
+    Ok(JointData {
+        link,
+        stiffness,
+        bars,
+    })
+}
+
 /// Rejects the fields that a joint kind does not use.
 fn check_fields(joint: &JointDescription, at: At) -> Result<()> {
     let uses = |field: &str| match field {
         "second_axis" => joint.kind == JointKind::U,
-        "bar" => joint.kind == JointKind::Pa,
+        "bar" | "width" | "bars" => joint.kind == JointKind::Pa,
         _ => joint.kind != JointKind::S,
     };
     for (field, given) in [
         ("axis", joint.axis.is_some()),
         ("second_axis", joint.second_axis.is_some()),
         ("bar", joint.bar.is_some()),
+        ("width", joint.width.is_some()),
+        ("bars", joint.bars.is_some()),
+        ("link", joint.link.is_some()),
+        ("stiffness", joint.stiffness.is_some()),
     ] {
         if given && !uses(field) {
             return Err(at.error(field, format!("not used by a {:?} joint", joint.kind)));
