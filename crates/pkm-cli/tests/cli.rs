@@ -657,6 +657,16 @@ fn sizes_beyond_the_resource_limits_are_refused_before_the_computation() {
         assert!(start.elapsed().as_secs() < 60, "{}", file.display());
         assert!(!out.exists());
     }
+    // the flag reaches the optimizer's budget: its limit scales with the factor
+    let huge =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/budget/design_huge_population.toml");
+    let output = pkm(&["--limits", "3", "design", huge.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(1), "{stderr}");
+    assert!(
+        stderr.contains("evaluations: 1.000e10 needed, more than the limit of 3000000000"),
+        "{stderr}"
+    );
     // the flag takes a positive factor
     for bad in ["0", "-2", "nan", "x"] {
         let output = pkm(&["--limits", bad, "design", "examples/configs/design.toml"]);

@@ -115,6 +115,10 @@ impl DesignFamily for Prr3Study {
         names
     }
 
+    fn resource_limits(&self) -> pkm_kinematics::ResourceLimits {
+        self.params.limits
+    }
+
     fn assess(&self, x: &[f64]) -> Assessment {
         let e = self.evaluate(x);
         let assessed = e.moving_mass.is_some() && !e.constraints.is_empty();

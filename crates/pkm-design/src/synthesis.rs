@@ -3,9 +3,11 @@
 //! optimizers of `pkm-moo` while keeping the physical values.
 
 use pkm_moo::{
-    Evaluation, EvaluationError, Individual, Nsga2, OptimizationResult, Problem, Run, Sampling,
-    Sense, Termination, Variable,
+    Evaluation, EvaluationError, Individual, Limits, Nsga2, OptimizationResult, Problem, Run,
+    Sampling, Sense, Termination, Variable,
 };
+
+use pkm_kinematics::ResourceLimits;
 
 use crate::error::Result;
 
@@ -47,6 +49,12 @@ pub trait DesignFamily: Sync {
     /// Assesses the design `x`. Never panics and never returns a NaN: an unusable design is
     /// an [`Assessment`] with `infeasibility` set.
     fn assess(&self, x: &[f64]) -> Assessment;
+    /// The memory and evaluations a synthesis of the family may spend (default
+    /// [`ResourceLimits::default`]): [`Synthesis::run_nsga2`] checks its population and
+    /// generations against them before evaluating anything.
+    fn resource_limits(&self) -> ResourceLimits {
+        ResourceLimits::default()
+    }
 }
 
 /// One design of a run with its physical values, ready for export.
@@ -157,7 +165,10 @@ impl<F: DesignFamily> Synthesis<F> {
     /// only on `seed`, not on the number of threads.
     ///
     /// # Errors
-    /// [`DesignError::Moo`](crate::DesignError::Moo) if the optimizer rejects its settings.
+    /// [`DesignError::Moo`](crate::DesignError::Moo) if the optimizer rejects its settings,
+    /// among them [`MooError::Budget`](pkm_moo::MooError::Budget) for a population or a number
+    /// of generations beyond the family's
+    /// [`resource_limits`](DesignFamily::resource_limits).
     pub fn run_nsga2(
         &self,
         pop_size: usize,
@@ -172,7 +183,7 @@ impl<F: DesignFamily> Synthesis<F> {
     /// from 1 up to `generations`.
     ///
     /// # Errors
-    /// [`DesignError::Moo`](crate::DesignError::Moo) if the optimizer rejects its settings.
+    /// Those of [`Synthesis::run_nsga2`].
     pub fn run_nsga2_observed(
         &self,
         pop_size: usize,
@@ -181,9 +192,18 @@ impl<F: DesignFamily> Synthesis<F> {
         observer: &mut dyn FnMut(usize, usize),
     ) -> Result<SynthesisResult> {
         let algorithm = Nsga2::new(pop_size)?.with_sampling(Sampling::Sobol);
-        let mut run = Run::new(self, algorithm, seed)?;
+        let limits = self.family.resource_limits();
+        let limits = Limits::new(
+            limits.max_memory_bytes as f64,
+            limits.max_work as f64,
+            pkm_kinematics::budget::RAISE,
+        );
+        let termination = Termination::generations(generations);
+        limits.check_work(&termination, pop_size)?;
+        let mut run = Run::start_with_limits(self, algorithm, seed, limits)?;
+        run.step();
         observer(run.generation(), run.n_evaluations());
-        let optimization = run.run_until(&Termination::generations(generations), |r| {
+        let optimization = run.run_until(&termination, |r| {
             observer(r.generation(), r.n_evaluations());
         })?;
         let front = optimization.front.iter().map(|i| self.record(i)).collect();

@@ -145,3 +145,38 @@ fn study_parameters_reject_unknown_fields() {
         params
     );
 }
+
+#[test]
+fn the_synthesis_is_held_to_the_studys_limits() {
+    use pkm_design::Synthesis;
+    // 8 x 30 = 240 evaluations against a work limit of 200 (one design evaluation checks
+    // about 150 poses at this resolution, within it): refused before any evaluation, with the
+    // flag that raises the limits in the message
+    let tight = Prr3StudyParams {
+        relative_step: 0.25,
+        orientation_samples: 1,
+        limits: ResourceLimits {
+            max_work: 200,
+            ..ResourceLimits::DEFAULT
+        },
+        ..Prr3StudyParams::default()
+    };
+    let study = Synthesis::new(Prr3Study::new(tight.clone()).unwrap());
+    match study.run_nsga2(8, 30, 1) {
+        Err(DesignError::Moo(e @ pkm_moo::MooError::Budget { estimate, .. })) => {
+            assert_eq!(estimate, 240.0);
+            assert!(e.to_string().contains("--limits"), "{e}");
+        }
+        Err(e) => panic!("{e}"),
+        Ok(_) => panic!("accepted"),
+    }
+    // with the limits scaled by 2 the same run spends its 240 evaluations
+    let raised = Prr3StudyParams {
+        limits: tight.limits.scaled(2.0),
+        ..tight
+    };
+    let run = Synthesis::new(Prr3Study::new(raised).unwrap())
+        .run_nsga2(8, 30, 1)
+        .unwrap();
+    assert_eq!(run.optimization.n_evaluations, 240);
+}

@@ -78,11 +78,11 @@ pub enum MooError {
     },
     /// A setup needs more than the run's [`Limits`](crate::Limits) allow (a population too
     /// large for the memory budget, a termination allowing too many evaluations). Nothing
-    /// was allocated or evaluated; raise the limit with
-    /// [`Run::start_with_limits`](crate::Run::start_with_limits) if the estimate is meant.
+    /// was allocated or evaluated; raise the limit where `raise` says (by default with
+    /// [`Run::start_with_limits`](crate::Run::start_with_limits)) if the estimate is meant.
     #[error(
-        "budget exceeded: {what} estimated at {estimate:e}, limit {limit:e} (raise it with \
-         `Limits` and `Run::start_with_limits`)"
+        "{what}: {estimate:.3e} needed, more than the limit of {limit} (if the size is \
+         meant, raise the limit with {raise})"
     )]
     Budget {
         /// What was estimated.
@@ -91,6 +91,8 @@ pub enum MooError {
         estimate: f64,
         /// The limit it exceeds.
         limit: f64,
+        /// Where the limit is raised ([`Limits::raise`](crate::Limits::raise)).
+        raise: &'static str,
     },
     /// A checkpoint does not belong to the problem it is resumed with.
     #[error("checkpoint does not match the problem: {reason}")]

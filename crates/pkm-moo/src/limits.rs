@@ -15,25 +15,42 @@ const INDIVIDUAL_OVERHEAD: f64 = 104.0;
 /// [`Limits::default`]: 1 GiB for the populations and 10^9 evaluations. A setup beyond them
 /// is refused with [`MooError::Budget`], which states the estimate; raise the limits with
 /// [`Run::start_with_limits`](crate::Run::start_with_limits) or
-/// [`Run::resume_with_limits`](crate::Run::resume_with_limits).
+/// [`Run::resume_with_limits`](crate::Run::resume_with_limits). A library that runs the
+/// optimizer for its users states in [`raise`](Self::raise) where they raise the limits
+/// (a setting of its own, a command-line flag), and the error repeats it.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Limits {
     /// Largest estimated memory of the populations, bytes (default `2^30`, 1 GiB).
     pub max_memory_bytes: f64,
     /// Largest number of evaluations a [`Termination`] may allow (default 10^9).
     pub max_evaluations: f64,
+    /// Where the limits are raised, quoted by [`MooError::Budget`] (default:
+    /// ``"`Limits` and `Run::start_with_limits`"``).
+    pub raise: &'static str,
 }
 
 impl Default for Limits {
     fn default() -> Self {
-        Self {
-            max_memory_bytes: (1u64 << 30) as f64,
-            max_evaluations: 1e9,
-        }
+        Self::new(
+            (1u64 << 30) as f64,
+            1e9,
+            "`Limits` and `Run::start_with_limits`",
+        )
     }
 }
 
 impl Limits {
+    /// Limits of `max_memory_bytes` bytes and `max_evaluations` evaluations, raised where
+    /// `raise` says.
+    #[must_use]
+    pub const fn new(max_memory_bytes: f64, max_evaluations: f64, raise: &'static str) -> Self {
+        Self {
+            max_memory_bytes,
+            max_evaluations,
+            raise,
+        }
+    }
+
     /// Estimated memory (bytes) of a run with populations of `pop_size` on a problem with
     /// `n_values = n_var + n_obj + n_con` values per individual: the merged population of
     /// the survival (parents and as many offspring, `2 pop_size` individuals) at
@@ -48,7 +65,7 @@ impl Limits {
     /// [`MooError::Budget`] if it exceeds [`max_memory_bytes`](Self::max_memory_bytes).
     pub fn check_memory(&self, pop_size: usize, n_values: usize) -> Result<()> {
         let estimate = Self::memory_estimate(pop_size, n_values);
-        within("population memory (bytes)", estimate, self.max_memory_bytes)
+        self.within("population memory (bytes)", estimate, self.max_memory_bytes)
     }
 
     /// Checks the evaluations a termination allows with populations of `pop_size`: at most
@@ -59,20 +76,21 @@ impl Limits {
     /// # Errors
     /// [`MooError::Budget`] if the estimate exceeds [`max_evaluations`](Self::max_evaluations).
     pub fn check_work(&self, termination: &Termination, pop_size: usize) -> Result<()> {
-        termination
-            .evaluation_bound(pop_size)
-            .map_or(Ok(()), |e| within("evaluations", e, self.max_evaluations))
+        termination.evaluation_bound(pop_size).map_or(Ok(()), |e| {
+            self.within("evaluations", e, self.max_evaluations)
+        })
     }
-}
 
-/// `Ok` if `estimate <= limit`, else the [`MooError::Budget`] of `what`.
-fn within(what: &'static str, estimate: f64, limit: f64) -> Result<()> {
-    if estimate > limit {
-        return Err(MooError::Budget {
-            what,
-            estimate,
-            limit,
-        });
+    /// `Ok` if `estimate <= limit`, else the [`MooError::Budget`] of `what`.
+    fn within(&self, what: &'static str, estimate: f64, limit: f64) -> Result<()> {
+        if estimate > limit {
+            return Err(MooError::Budget {
+                what,
+                estimate,
+                limit,
+                raise: self.raise,
+            });
+        }
+        Ok(())
     }
-    Ok(())
 }

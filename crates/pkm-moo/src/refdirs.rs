@@ -24,13 +24,15 @@ pub fn das_dennis(n_obj: usize, n_partitions: usize) -> Result<Vec<Vec<f64>>> {
     if n_partitions == 0 {
         return Ok(vec![vec![1.0 / n_obj as f64; n_obj]]);
     }
-    let limit = Limits::default().max_memory_bytes / 8.0;
+    let limits = Limits::default();
+    let limit = limits.max_memory_bytes / 8.0;
     let count = simplex_points(n_obj, n_partitions)
         .filter(|&c| c as f64 * n_obj as f64 <= limit)
         .ok_or(MooError::Budget {
             what: "reference direction values",
             estimate: binomial_estimate(n_obj, n_partitions) * n_obj as f64,
             limit,
+            raise: limits.raise,
         })?;
     let h = n_partitions;
     let mut out = Vec::with_capacity(count);

@@ -2,9 +2,8 @@
 
 use std::f64::consts::{PI, TAU};
 
-use crate::error::{
-    MotorsError, Result, ensure_efficiency, ensure_length, ensure_non_negative, ensure_positive,
-};
+use crate::domain::ensure_length;
+use crate::error::{MotorsError, Result, ensure_efficiency, ensure_non_negative, ensure_positive};
 
 /// Unchecked parameters of a ball screw; [`BallScrew::new`] checks them.
 #[derive(Clone, Debug, PartialEq)]

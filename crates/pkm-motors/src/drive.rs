@@ -1,9 +1,10 @@
 //! Drive chains: from actuator-side motion and force to motor speed and torque.
 
 use crate::ball_screw::BallScrew;
+use crate::domain::ensure_inertia;
 use crate::duty_cycle::DutyCycle;
 use crate::electric::{EnergyBreakdown, energy_unchecked};
-use crate::error::{Result, ensure_finite, ensure_finite_result, ensure_non_negative};
+use crate::error::{Result, ensure_finite, ensure_finite_result};
 use crate::motor::Motor;
 use crate::transmission::Transmission;
 
@@ -102,10 +103,11 @@ impl DriveChain {
     /// energy-consistent inertia reflection.
     ///
     /// # Errors
-    /// [`crate::MotorsError::InvalidParameter`] for a negative rotary `load_inertia`.
+    /// [`crate::MotorsError::InvalidParameter`] for a rotary `load_inertia` outside
+    /// [`INERTIA_DOMAIN_KG_M2`](crate::INERTIA_DOMAIN_KG_M2).
     pub fn new(motor: Motor, transmission: Transmission, actuator: Actuator) -> Result<Self> {
         if let Actuator::Rotary { load_inertia } = actuator {
-            ensure_non_negative("load_inertia", load_inertia)?;
+            ensure_inertia("load_inertia", load_inertia)?;
         }
         Ok(Self {
             motor,
@@ -119,9 +121,10 @@ impl DriveChain {
     /// Sets the coupling inertia `I_coupling` of eq. (3.21) (kg m^2, motor side).
     ///
     /// # Errors
-    /// [`crate::MotorsError::InvalidParameter`] for a negative or non-finite value.
+    /// [`crate::MotorsError::InvalidParameter`] for a value outside
+    /// [`INERTIA_DOMAIN_KG_M2`](crate::INERTIA_DOMAIN_KG_M2).
     pub fn with_coupling_inertia(mut self, inertia: f64) -> Result<Self> {
-        self.coupling_inertia = ensure_non_negative("coupling_inertia", inertia)?;
+        self.coupling_inertia = ensure_inertia("coupling_inertia", inertia)?;
         Ok(self)
     }
 

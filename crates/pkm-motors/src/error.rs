@@ -191,30 +191,6 @@ pub fn ensure_non_negative(name: &'static str, value: f64) -> Result<f64> {
     }
 }
 
-/// The domain of a length of a drive (a ball screw's diameter and length, its lead in m per
-/// revolution), in m: from a nanometre to a thousand kilometres, the length domain of the
-/// mechanisms' geometry (this crate depends on no other `pkm` crate, hence its own constant).
-/// Outside it the transmission factor `2 pi / p_bs` and the screw's inertia
-/// `pi d l r^4 / 2` overflow or vanish.
-pub const LENGTH_DOMAIN_M: (f64, f64) = (1e-9, 1e6);
-
-/// Checks that a length lies in [`LENGTH_DOMAIN_M`].
-///
-/// # Errors
-/// [`MotorsError::InvalidParameter`] naming the parameter.
-pub fn ensure_length(name: &'static str, value: f64) -> Result<f64> {
-    let (min, max) = LENGTH_DOMAIN_M;
-    if (min..=max).contains(&value) {
-        Ok(value)
-    } else {
-        Err(MotorsError::InvalidParameter {
-            name,
-            value,
-            reason: "must be a length between 1e-9 m and 1e6 m",
-        })
-    }
-}
-
 /// Checks that an efficiency lies in `(0, 1]`.
 ///
 /// # Errors

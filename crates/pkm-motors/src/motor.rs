@@ -1,5 +1,9 @@
 //! Motor data sheets: mechanical ratings, electric constants, gearmotors.
 
+use crate::domain::{
+    INDUCTANCE_DOMAIN_H, MOTOR_CONSTANT_DOMAIN, POWER_DOMAIN_W, RESISTANCE_DOMAIN_OHM,
+    ROTOR_INERTIA_DOMAIN_KG_M2, VOLTAGE_DOMAIN_V, ensure_speed, ensure_torque, ensure_within,
+};
 use crate::drive::{Actuator, DriveChain};
 use crate::error::{MotorsError, Result, ensure_efficiency, ensure_positive};
 use crate::transmission::{Transmission, TransmissionKind, TransmissionSpec};
@@ -51,15 +55,37 @@ pub struct ElectricConstants {
 }
 
 impl ElectricConstants {
-    /// Checks the constants: `K_t`, `K_e` > 0, `R`, `L` >= 0, at least one phase.
+    /// Checks the constants against their domains ([`MOTOR_CONSTANT_DOMAIN`] for `K_t` and
+    /// `K_e`, [`RESISTANCE_DOMAIN_OHM`], [`INDUCTANCE_DOMAIN_H`]) and at least one phase.
     ///
     /// # Errors
     /// [`MotorsError::InvalidParameter`] naming the first offending constant.
     pub fn new(spec: ElectricSpec) -> Result<Self> {
-        ensure_positive("torque_constant", spec.torque_constant)?;
-        ensure_positive("back_emf_constant", spec.back_emf_constant)?;
-        crate::error::ensure_non_negative("resistance", spec.resistance)?;
-        crate::error::ensure_non_negative("inductance", spec.inductance)?;
+        let constant = "must lie between 1e-6 and 1e3 (N m/A or V s/rad)";
+        ensure_within(
+            "torque_constant",
+            spec.torque_constant,
+            MOTOR_CONSTANT_DOMAIN,
+            constant,
+        )?;
+        ensure_within(
+            "back_emf_constant",
+            spec.back_emf_constant,
+            MOTOR_CONSTANT_DOMAIN,
+            constant,
+        )?;
+        ensure_within(
+            "resistance",
+            spec.resistance,
+            RESISTANCE_DOMAIN_OHM,
+            "must lie between 0 and 1e6 ohm",
+        )?;
+        ensure_within(
+            "inductance",
+            spec.inductance,
+            INDUCTANCE_DOMAIN_H,
+            "must lie between 0 and 1e3 H",
+        )?;
         if spec.phases == 0 {
             return Err(MotorsError::InvalidParameter {
                 name: "phases",
@@ -166,15 +192,18 @@ pub struct Motor {
 }
 
 impl Motor {
-    /// Checks a data sheet: positive speeds, torques, inertia and power, `max_speed >=
-    /// rated_speed`, `peak_torque >= continuous_torque`, positive voltage, valid electric
+    /// Checks a data sheet: speeds, torques, rotor inertia, power and voltage within their
+    /// domains ([`SPEED_DOMAIN_RAD_PER_S`](crate::SPEED_DOMAIN_RAD_PER_S),
+    /// [`TORQUE_DOMAIN_NM`](crate::TORQUE_DOMAIN_NM),
+    /// [`ROTOR_INERTIA_DOMAIN_KG_M2`], [`POWER_DOMAIN_W`], [`VOLTAGE_DOMAIN_V`]),
+    /// `max_speed >= rated_speed`, `peak_torque >= continuous_torque`, valid electric
     /// constants.
     ///
     /// # Errors
     /// [`MotorsError::InvalidParameter`] naming the offending value.
     pub fn new(spec: MotorSpec) -> Result<Self> {
-        ensure_positive("rated_speed", spec.rated_speed)?;
-        ensure_positive("max_speed", spec.max_speed)?;
+        ensure_speed("rated_speed", spec.rated_speed)?;
+        ensure_speed("max_speed", spec.max_speed)?;
         if spec.max_speed < spec.rated_speed {
             return Err(MotorsError::InvalidParameter {
                 name: "max_speed",
@@ -182,8 +211,8 @@ impl Motor {
                 reason: "must be >= rated_speed",
             });
         }
-        ensure_positive("continuous_torque", spec.continuous_torque)?;
-        ensure_positive("peak_torque", spec.peak_torque)?;
+        ensure_torque("continuous_torque", spec.continuous_torque)?;
+        ensure_torque("peak_torque", spec.peak_torque)?;
         if spec.peak_torque < spec.continuous_torque {
             return Err(MotorsError::InvalidParameter {
                 name: "peak_torque",
@@ -191,10 +220,25 @@ impl Motor {
                 reason: "must be >= continuous_torque",
             });
         }
-        ensure_positive("rotor_inertia", spec.rotor_inertia)?;
-        ensure_positive("rated_power", spec.rated_power)?;
+        ensure_within(
+            "rotor_inertia",
+            spec.rotor_inertia,
+            ROTOR_INERTIA_DOMAIN_KG_M2,
+            "must be an inertia between 1e-12 and 1e3 kg m^2",
+        )?;
+        ensure_within(
+            "rated_power",
+            spec.rated_power,
+            POWER_DOMAIN_W,
+            "must be a power between 1e-3 W and 1e8 W",
+        )?;
         if let Some(v) = spec.voltage {
-            ensure_positive("voltage", v)?;
+            ensure_within(
+                "voltage",
+                v,
+                VOLTAGE_DOMAIN_V,
+                "must be a voltage between 1e-3 V and 1e5 V",
+            )?;
         }
         let electric = spec
             .electric

@@ -1,6 +1,7 @@
 //! Speed reductions between motor and actuator: belts, gearboxes, couplings.
 
-use crate::error::{MotorsError, Result, ensure_efficiency, ensure_non_negative};
+use crate::domain::{ensure_inertia, ensure_within};
+use crate::error::{MotorsError, Result, ensure_efficiency};
 
 /// What kind of reduction a [`Transmission`] is (for reports; the model is the same).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,22 +51,20 @@ pub struct Transmission {
 pub const RATIO_DOMAIN: (f64, f64) = (1e-3, 1e4);
 
 impl Transmission {
-    /// Checks the parameters: ratio in [`RATIO_DOMAIN`], efficiency in `(0, 1]`,
-    /// inertia >= 0.
+    /// Checks the parameters: ratio in [`RATIO_DOMAIN`], efficiency in `(0, 1]`, inertia in
+    /// [`INERTIA_DOMAIN_KG_M2`](crate::INERTIA_DOMAIN_KG_M2).
     ///
     /// # Errors
     /// [`MotorsError::InvalidParameter`] naming the offending value.
     pub fn new(spec: TransmissionSpec) -> Result<Self> {
-        let (min, max) = RATIO_DOMAIN;
-        if !(min..=max).contains(&spec.ratio) {
-            return Err(MotorsError::InvalidParameter {
-                name: "ratio",
-                value: spec.ratio,
-                reason: "must be between 1e-3 and 1e4",
-            });
-        }
+        ensure_within(
+            "ratio",
+            spec.ratio,
+            RATIO_DOMAIN,
+            "must be between 1e-3 and 1e4",
+        )?;
         ensure_efficiency("efficiency", spec.efficiency)?;
-        ensure_non_negative("inertia", spec.inertia)?;
+        ensure_inertia("inertia", spec.inertia)?;
         Ok(Self { spec })
     }
 

@@ -22,8 +22,8 @@ pub use model::{
     ActuatorLimits, CuttingLoad, PlacementDynamics, PlacementSample, PlacementStiffness,
 };
 pub use optimize::{
-    Extremes, FourObjectives, MonoResult, MultiResult, Objective, SingleObjective, check_scan,
-    place_mono, place_multi, scan,
+    Extremes, FourObjectives, MonoResult, MultiResult, Objective, SingleObjective, check_multi,
+    check_scan, place_mono, place_multi, scan,
 };
 pub use path::PathSamples;
 /// The direction of an objective (defined in `pkm-moo`, re-exported for the studies here).

@@ -2,8 +2,8 @@
 
 use pkm_kinematics::{KinematicsError, ParameterError};
 use pkm_moo::{
-    Evaluation, EvaluationError, LocalOptimizer, LocalOptions, Nsga3, Problem, Sense, Termination,
-    Variable, das_dennis, decision::correlation_matrix, minimize,
+    Evaluation, EvaluationError, Limits, LocalOptimizer, LocalOptions, Nsga3, Problem, Run, Sense,
+    Termination, Variable, das_dennis, decision::correlation_matrix,
 };
 #[cfg(feature = "parallel")]
 use rayon::prelude::*;
@@ -310,12 +310,53 @@ pub struct MultiResult {
     pub n_failed: usize,
 }
 
-/// Multiobjective placement (4.30) with NSGA-III (Das-Dennis directions, 4 objectives, 5
-/// partitions: 56 directions) and a population of `pop_size`, for `evaluations` evaluations
-/// (Table 4.5: 4000).
+/// The optimizer's limits of `problem`: its [`resource_limits`](Placement::resource_limits),
+/// with the errors saying where they are raised.
+fn moo_limits<P: Placement + ?Sized>(problem: &P) -> Limits {
+    let limits = problem.resource_limits();
+    Limits::new(
+        limits.max_memory_bytes as f64,
+        limits.max_work as f64,
+        pkm_kinematics::budget::RAISE,
+    )
+}
+
+/// The termination of [`place_multi`]: `evaluations` evaluations.
+fn multi_termination(evaluations: usize) -> Termination {
+    Termination::generations(usize::MAX).or_evaluations(evaluations)
+}
+
+/// Checks the setup of [`place_multi`] against the problem's
+/// [`resource_limits`](Placement::resource_limits) without evaluating anything: the memory
+/// of the populations of `pop_size` and the `evaluations`, so that a study can refuse them
+/// before its other stages run.
 ///
 /// # Errors
-/// [`PathPlaceError::Moo`] for bad settings; [`PathPlaceError`] from the re-evaluation.
+/// [`PathPlaceError::Moo`] with [`MooError::Budget`](pkm_moo::MooError::Budget) beyond the
+/// limits, or for a zero population.
+pub fn check_multi<P: Placement + ?Sized>(
+    problem: &P,
+    pop_size: usize,
+    evaluations: usize,
+) -> Result<()> {
+    let four = FourObjectives::new(problem);
+    let limits = moo_limits(problem);
+    let n_values = four.variables().len() + four.n_objectives() + four.n_constraints();
+    limits.check_memory(pop_size, n_values)?;
+    limits.check_work(&multi_termination(evaluations), pop_size)?;
+    Ok(())
+}
+
+/// Multiobjective placement (4.30) with NSGA-III (Das-Dennis directions, 4 objectives, 5
+/// partitions: 56 directions) and a population of `pop_size`, for `evaluations` evaluations
+/// (Table 4.5: 4000). The run is held to the problem's
+/// [`resource_limits`](Placement::resource_limits) ([`check_multi`]): a population or a
+/// number of evaluations beyond them is refused before anything is evaluated.
+///
+/// # Errors
+/// [`PathPlaceError::Moo`] for bad settings (among them
+/// [`MooError::Budget`](pkm_moo::MooError::Budget) beyond the limits); [`PathPlaceError`]
+/// from the re-evaluation.
 pub fn place_multi<P: Placement + ?Sized>(
     problem: &P,
     pop_size: usize,
@@ -324,8 +365,8 @@ pub fn place_multi<P: Placement + ?Sized>(
 ) -> Result<MultiResult> {
     let four = FourObjectives::new(problem);
     let algorithm = Nsga3::new(das_dennis(4, 5)?, pop_size)?;
-    let termination = Termination::generations(usize::MAX).or_evaluations(evaluations);
-    let res = minimize(&four, algorithm, &termination, seed)?;
+    let res = Run::start_with_limits(&four, algorithm, seed, moo_limits(problem))?
+        .run_until(&multi_termination(evaluations), |_| {})?;
     let front = res
         .front
         .iter()

@@ -205,3 +205,39 @@ mod serialized {
         assert!(serde_json::from_str::<PathSamples>(r#"{"states":[]}"#).is_err());
     }
 }
+
+/// The estimate in an optimizer budget error, whose message says how to raise the limit.
+fn moo_over_budget<T>(r: pkm_pathplace::Result<T>) -> f64 {
+    match r {
+        Err(PathPlaceError::Moo(e @ pkm_moo::MooError::Budget { .. })) => {
+            assert!(e.to_string().contains("--limits"), "{e}");
+            let pkm_moo::MooError::Budget { estimate, .. } = e else {
+                unreachable!()
+            };
+            estimate
+        }
+        Err(e) => panic!("{e}"),
+        Ok(_) => panic!("accepted"),
+    }
+}
+
+#[test]
+fn the_multiobjective_run_is_held_to_the_problems_limits() {
+    use pkm_pathplace::{check_multi, place_multi};
+    // 60 evaluations of a population of 12 (at most 72 with the overshoot of one generation)
+    // against a work limit of 50: refused before any evaluation, by the check and by the run
+    let tight = ResourceLimits {
+        max_work: 50,
+        ..ResourceLimits::DEFAULT
+    };
+    let p = problem().with_resource_limits(tight);
+    assert_eq!(moo_over_budget(check_multi(&p, 12, 60)), 72.0);
+    assert_eq!(moo_over_budget(place_multi(&p, 12, 60, 1)), 72.0);
+    // a population whose memory exceeds the default limit of 1 GiB
+    assert!(moo_over_budget(check_multi(&problem(), 10_000_000, 60)) > 1e9);
+    // scaled by 2, the same run fits and spends its evaluations
+    let p = problem().with_resource_limits(tight.scaled(2.0));
+    assert!(check_multi(&p, 12, 60).is_ok());
+    let res = place_multi(&p, 12, 60, 1).unwrap();
+    assert_eq!(res.n_evaluations, 60);
+}

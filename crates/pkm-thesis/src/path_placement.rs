@@ -29,7 +29,7 @@ use pkm_report::{Report, markdown_table, relative_difference};
 use pkm_pathplace::orthoglide::{FEED_RATE, STUDY_REGENERATION, orthoglide_3axis_rectangle};
 use pkm_pathplace::{
     Bound, MonoResult, MultiResult, Objective, PlacementProblem, PlacementReport,
-    PlacementVariables, VARIABLE_NAMES, check_scan, place_mono, place_multi, scan,
+    PlacementVariables, VARIABLE_NAMES, check_multi, check_scan, place_mono, place_multi, scan,
 };
 
 use crate::beyond::{self, BeyondResults};
@@ -324,20 +324,31 @@ pub(crate) fn thesis_placement(p: &[f64; 4]) -> [f64; 6] {
     [p[0], p[1], p[2], p[3].to_radians(), 0.0, 0.0]
 }
 
+/// The problem of Table 4.6 within `limits`.
+fn table_4_6_problem(limits: ResourceLimits) -> Result<PlacementProblem<OrthoglideDynamics>> {
+    Ok(orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?.with_resource_limits(limits))
+}
+
+/// The evaluations of the run of Table 4.6: population times generations.
+fn table_4_6_evaluations(budget: &StudyBudget) -> usize {
+    budget.population.saturating_mul(budget.generations)
+}
+
 /// Table 4.6: the 4-objective run (4.30) on the 0.03 m x 0.06 m rectangle at 0.66 m/s, and
 /// our model at the thesis' placements.
 ///
 /// # Errors
-/// Those of [`place_multi`] and of the evaluation (a thesis placement out of reach).
+/// Those of [`place_multi`] (the run within `budget.limits`) and of the evaluation (a thesis
+/// placement out of reach).
 pub fn table_4_6(
     budget: &StudyBudget,
     seed: u64,
 ) -> Result<(MultiResult, Vec<[PlacementReport; 2]>)> {
-    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
+    let problem = table_4_6_problem(budget.limits)?;
     let multi = place_multi(
         &problem,
         budget.population,
-        budget.population.saturating_mul(budget.generations),
+        table_4_6_evaluations(budget),
         seed,
     )?;
     let at = TABLE_4_6
@@ -476,10 +487,15 @@ fn energy_map(
 /// motor resistance ([`crate::fitted_motor::run`], the same budget and seed).
 ///
 /// # Errors
-/// Those of [`check_maps`] (before anything runs), [`table_4_4`], [`table_4_6`], [`energy_maps`], [`crate::beyond::run`] and
+/// Those of [`check_maps`] and [`check_multi`] (before anything runs), [`table_4_4`], [`table_4_6`], [`energy_maps`], [`crate::beyond::run`] and
 /// [`crate::fitted_motor::run`].
 pub fn run(params: &StudyParams, observer: Observer<'_>) -> Result<StudyResults> {
     check_maps(params.budget.map_resolution, params.budget.limits)?;
+    check_multi(
+        &table_4_6_problem(params.budget.limits)?,
+        params.budget.population,
+        table_4_6_evaluations(&params.budget),
+    )?;
     let table_4_4 = table_4_4(&params.widths, &params.budget, params.seed, observer)?;
     notify(observer, Stage::Table46, 0, 1);
     let (table_4_6, at_thesis_placements) = table_4_6(&params.budget, params.seed)?;
