@@ -80,6 +80,27 @@ pub enum DynamicsError {
         /// Number of bodies of the mechanism.
         count: usize,
     },
+    /// A described mechanism asked for its dynamics has no body with a mass or an inertia:
+    /// give a joint a `link` (a `mass` or `beams`), a parallelogram its `width` and `bars`, a
+    /// leg a `platform_link` or the mechanism a `platform` body.
+    #[error(
+        "mechanism `{mechanism}` has no body with a mass: give a joint a `link` (a `mass` or \
+         `beams`), a parallelogram its `width` and `bars`, a leg a `platform_link` or the \
+         mechanism a `platform`"
+    )]
+    NoInertia {
+        /// The description's name.
+        mechanism: String,
+    },
+    /// A body of a description is not a physical rigid body (fix its link in the
+    /// description).
+    #[error("{body}: {source}")]
+    InvalidBody {
+        /// Which body (leg and joint).
+        body: crate::chain::ChainBody,
+        /// What is wrong with it.
+        source: Box<DynamicsError>,
+    },
 }
 
 /// Shorthand for results of this crate.

@@ -7,6 +7,7 @@
 )]
 
 pub mod body;
+pub mod chain;
 pub mod error;
 pub mod inverse;
 pub mod kinematics;
@@ -18,6 +19,7 @@ pub mod state;
 pub use nalgebra as na;
 
 pub use body::RigidBody;
+pub use chain::{ChainBody, ChainDynamics};
 pub use error::{DynamicsError, Result};
 pub use inverse::{DynamicsSample, InverseDynamics};
 pub use kinematics::{BodyKinematics, BodyMotion};

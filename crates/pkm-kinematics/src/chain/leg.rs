@@ -11,9 +11,9 @@ use super::space::Twist;
 use crate::linalg::solve;
 use crate::mechanism::CoordinateKind;
 
-/// The motion of one coordinate, in the frame of its joint.
+/// The motion of one coordinate, in the frame of its joint (see [`Leg::motion`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Motion {
+pub enum Motion {
     /// Rotation `q` (rad) about the unit axis through the frame origin.
     Revolute(Vector3<f64>),
     /// Translation `q` (m) along the unit axis.
@@ -28,7 +28,9 @@ pub(crate) enum Motion {
 }
 
 impl Motion {
-    fn transform(&self, q: f64) -> Isometry3<f64> {
+    /// The transform from the joint frame to the frame after the motion by `q` (m or rad).
+    #[must_use]
+    pub fn transform(&self, q: f64) -> Isometry3<f64> {
         match *self {
             Self::Revolute(axis) => Isometry3::from_parts(
                 Translation3::identity(),
@@ -240,6 +242,21 @@ impl Leg {
     #[must_use]
     pub fn platform_link(&self) -> Option<&Link> {
         self.platform_link.as_ref()
+    }
+
+    /// The motion of coordinate `k` in its joint frame (the frame before its motion, see
+    /// [`frames`](Self::frames)).
+    #[must_use]
+    pub fn motion(&self, k: usize) -> Motion {
+        self.coordinates[k].motion
+    }
+
+    /// The fixed placement of the next frame in the frame after the motion of coordinate `k`
+    /// (a joint's `to_next` after its last coordinate, the identity between the two
+    /// coordinates of a U or a C joint).
+    #[must_use]
+    pub fn placement(&self, k: usize) -> &Isometry3<f64> {
+        &self.coordinates[k].after
     }
 
     /// Whether coordinate `k` is an angle (R, Pa, the rotations of U and C).

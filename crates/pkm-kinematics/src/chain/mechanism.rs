@@ -2,12 +2,12 @@
 
 use std::f64::consts::{FRAC_PI_2, PI};
 
-use nalgebra::{Isometry3, Vector3};
+use nalgebra::{Isometry3, SMatrix, Vector3};
 
 use super::arc;
 use super::description::{MechanismDescription, OperationalSpace};
 use super::leg::{LegCoordinates, PlatformMotion, wrap};
-use super::model::ChainModel;
+use super::model::{ChainModel, MAX_LEG_COORDINATES};
 use super::planar;
 use super::space::Twist;
 use crate::error::{KinematicsError, Result, ensure_finite};
@@ -264,8 +264,22 @@ impl<const N: usize> ChainMechanism<N> {
         ensure_finite("operational acceleration", xddot.as_slice())?;
         let legs = self.leg_coordinates(x, q)?;
         let rates = self.leg_rates(x, q, xdot)?;
+        let motion = self.platform_motion(&self.platform(x), x, xdot, xddot);
+        let l = self.model.characteristic_length();
+        Ok(std::array::from_fn(|i| {
+            self.model.legs()[i].accelerations(&legs[i], &rates[i], &motion, l)
+        }))
+    }
+
+    /// The motion of the platform origin at `(x, xdot, xddot)`.
+    fn platform_motion(
+        &self,
+        platform: &Platform<N>,
+        x: &Vector<N>,
+        xdot: &Vector<N>,
+        xddot: &Vector<N>,
+    ) -> PlatformMotion {
         let space = self.model.space();
-        let platform = self.platform(x);
         let mut motion = PlatformMotion {
             origin: platform.origin,
             velocity: Vector3::zeros(),
@@ -280,10 +294,57 @@ impl<const N: usize> ChainMechanism<N> {
             motion.omega_dot +=
                 w * xddot[j] + space.rate_derivative(x.as_slice(), xdot.as_slice(), j) * xdot[j];
         }
+        motion
+    }
+
+    /// The motion of the platform and of every coordinate of every leg at the assembled
+    /// configuration `(x, q)` for the operational velocity `xdot` and acceleration `xddot`, in
+    /// one pass (the passive coordinates are solved once): what the body motions of a
+    /// dynamic model need. The leg rates are `rate_jacobians[i] * xdot`, as
+    /// [`leg_rates`](Self::leg_rates) gives them, and the accelerations those of
+    /// [`leg_accelerations`](Self::leg_accelerations).
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`].
+    pub fn motion(
+        &self,
+        x: &Vector<N>,
+        q: &Vector<N>,
+        xdot: &Vector<N>,
+        xddot: &Vector<N>,
+    ) -> Result<ChainMotion<N>> {
+        ensure_finite("operational velocity", xdot.as_slice())?;
+        ensure_finite("operational acceleration", xddot.as_slice())?;
+        let coordinates = self.leg_coordinates(x, q)?;
+        let platform = self.platform(x);
+        let motion = self.platform_motion(&platform, x, xdot, xddot);
         let l = self.model.characteristic_length();
-        Ok(std::array::from_fn(|i| {
-            self.model.legs()[i].accelerations(&legs[i], &rates[i], &motion, l)
-        }))
+        let mut rate_jacobians = [SMatrix::<f64, MAX_LEG_COORDINATES, N>::zeros(); N];
+        let mut rates = [LegCoordinates::default(); N];
+        let mut accelerations = [LegCoordinates::default(); N];
+        for (i, leg) in self.model.legs().iter().enumerate() {
+            let twists = platform.twists(i);
+            let mut values = [0.0; MAX_LEG_COORDINATES];
+            for (j, twist) in twists.iter().enumerate() {
+                let column = leg.rates(&coordinates[i], twist, l);
+                for (k, r) in column.as_slice().iter().enumerate() {
+                    rate_jacobians[i][(k, j)] = *r;
+                    values[k] += r * xdot[j];
+                }
+            }
+            rates[i] = leg.coordinates_of(&values);
+            accelerations[i] = leg.accelerations(&coordinates[i], &rates[i], &motion, l);
+        }
+        Ok(ChainMotion {
+            pose: self.model.space().pose(x.as_slice()),
+            platform_rates: platform.rates,
+            platform_velocity: (motion.omega, motion.velocity),
+            platform_acceleration: (motion.omega_dot, motion.acceleration),
+            coordinates,
+            rate_jacobians,
+            rates,
+            accelerations,
+        })
     }
 
     /// The working mode of the assembled configuration `(x, q)`: bit `i` is the sign of
@@ -345,6 +406,29 @@ impl<const N: usize> ChainMechanism<N> {
             *x
         }
     }
+}
+
+/// The motion of a [`ChainMechanism`] at one state ([`ChainMechanism::motion`]), base frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ChainMotion<const N: usize> {
+    /// Pose of the platform frame.
+    pub pose: Isometry3<f64>,
+    /// Angular velocity (rad/s) and velocity of the platform origin (m/s) per unit rate of
+    /// each operational coordinate.
+    pub platform_rates: [(Vector3<f64>, Vector3<f64>); N],
+    /// Angular velocity (rad/s) and velocity of the platform origin (m/s).
+    pub platform_velocity: (Vector3<f64>, Vector3<f64>),
+    /// Angular acceleration (rad/s^2) and acceleration of the platform origin (m/s^2).
+    pub platform_acceleration: (Vector3<f64>, Vector3<f64>),
+    /// The coordinates of every leg (m, rad).
+    pub coordinates: [LegCoordinates; N],
+    /// Rates of every leg's coordinates per unit operational rate (row `k`: coordinate `k`,
+    /// column `j`: operational coordinate `j`; unused rows zero).
+    pub rate_jacobians: [SMatrix<f64, MAX_LEG_COORDINATES, N>; N],
+    /// Rates of every leg's coordinates (m/s, rad/s).
+    pub rates: [LegCoordinates; N],
+    /// Accelerations of every leg's coordinates (m/s^2, rad/s^2).
+    pub accelerations: [LegCoordinates; N],
 }
 
 /// The platform at one pose: each leg's attachment frame, the platform origin, and for each

@@ -1,0 +1,394 @@
+//! Dynamics of any described mechanism: [`ChainDynamics`], the bodies of a
+//! [`ChainMechanism`]'s description moved by a forward recursion along each leg.
+//!
+//! # Bodies and frames
+//! One [`RigidBody`] per described body that has a mass or an inertia ([`ChainBody`] says
+//! which): the link of each joint (frame: the joint's frame after its motion), the two long
+//! sides of each parallelogram that gives its `bars` (frame: the joint's frame before its
+//! motion, shifted by `(k - 1/2) width` along `a x b / |a x b|`, `a` the hinge axis and `b`
+//! the long side at `q = 0`, that is across the parallelogram in its plane, and turned by
+//! `q` about `a`), and the platform (frame: the platform frame), assembled with
+//! [`RigidBody::assembled`] from the description's `platform` and every leg's
+//! `platform_link` (placed by the leg's attachment). Beams are uniform solids of their
+//! section and density (see [`ChainBody`] and the module `bodies`). The body index is
+//! leg by leg, coordinates in chain order (a parallelogram's two bars, then its link), then
+//! the platform last.
+//!
+//! # Recursion (base frame, SI units)
+//! [`ChainMechanism::motion`] gives every leg coordinate's value `q_k`, rate `qdot_k`,
+//! acceleration `qddot_k` and its rate per unit operational rate `L_k`; with
+//! `xdot = A^-1 B qdot` (eq. 1.5), the rate per unit actuated rate is `g_k = L_k A^-1 B`.
+//! From the leg's base frame (at rest), each coordinate moves the current frame
+//! (rotation `R`, origin `o`, angular velocity `w`, origin velocity `v`, accelerations
+//! `alpha`, `a`, Jacobian rows `J_w`, `J_v`), with `s = R axis`:
+//! * revolute: `R <- R Rot(axis, q)`, `w <- w + s qdot`, `alpha <- alpha + w x s qdot + s qddot`,
+//!   `J_w <- J_w + s g`;
+//! * prismatic: the shift by `r = s q` (below), then `v <- v + s qdot`,
+//!   `a <- a + 2 w x s qdot + s qddot`, `J_v <- J_v + s g`;
+//! * parallelogram (far side translating by `r = R Rot(axis, q) b`): with `w_r = w + s qdot`
+//!   and `alpha_r = alpha + w x s qdot + s qddot`, `o <- o + r`, `v <- v + w_r x r`,
+//!   `a <- a + alpha_r x r + w_r x (w_r x r)`, `J_v <- J_v - [r]x J_w + (s x r) g`;
+//! * a fixed shift by `r = R p` (the placement `to_next`, a bar's offset): `o <- o + r`,
+//!   `v <- v + w x r`, `a <- a + alpha x r + w x (w x r)`, `J_v <- J_v - [r]x J_w`.
+//!
+//! The platform moves with the operational coordinates: its twist per unit rate of each
+//! coordinate, times `A^-1 B`, is its Jacobian.
+
+mod bodies;
+
+use nalgebra::{Isometry3, Rotation3, SMatrix, UnitQuaternion, Vector3};
+use pkm_kinematics::Mechanism;
+use pkm_kinematics::chain::{ChainMechanism, ChainMotion, Leg, MAX_LEG_COORDINATES, Motion};
+
+pub use bodies::ChainBody;
+
+use crate::body::RigidBody;
+use crate::error::{DynamicsError, Result};
+use crate::inverse::InverseDynamics;
+use crate::kinematics::{BodyKinematics, BodyMotion};
+use crate::load::Gravity;
+use crate::state::MotionState;
+
+/// What the recursion visits at one coordinate of a leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Step {
+    /// The parallelogram's two bars: first body index and their offsets (joint frame, m).
+    bars: Option<(usize, [Vector3<f64>; 2])>,
+    /// Body index of the link carried by the joint whose last coordinate this is.
+    link: Option<usize>,
+}
+
+/// Rigid-body model of any [`ChainMechanism`] whose description gives inertias (see the
+/// [module documentation](self) for the bodies, their frames and the recursion).
+///
+/// [`InverseDynamics`] is the generic virtual work; energies, power, shaking forces and mass
+/// matrices follow. The reference descriptions `examples/mechanisms/prr3_dynamics.toml` and
+/// `orthoglide_dynamics.toml` equal [`Prr3Dynamics`](crate::Prr3Dynamics) and
+/// [`OrthoglideDynamics`](crate::OrthoglideDynamics) (tests/chain.rs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ChainDynamics<const N: usize> {
+    mechanism: ChainMechanism<N>,
+    gravity: Gravity,
+    bodies: Vec<RigidBody>,
+    list: Vec<ChainBody>,
+    steps: Vec<Vec<Step>>,
+    /// Index of the platform body, if it has a mass.
+    platform: Option<usize>,
+}
+
+impl<const N: usize> ChainDynamics<N> {
+    /// The model of `mechanism` under `gravity`, with the bodies its description gives.
+    ///
+    /// # Errors
+    /// [`DynamicsError::NoInertia`] when no body of the description has a mass or an
+    /// inertia, [`DynamicsError::InvalidBody`] naming the leg and joint of a body that is
+    /// not physical.
+    pub fn new(mechanism: ChainMechanism<N>, gravity: Gravity) -> Result<Self> {
+        let model = mechanism.model();
+        let mut bodies = Vec::new();
+        let mut list = Vec::new();
+        let mut steps = Vec::with_capacity(N);
+        for (i, leg) in model.legs().iter().enumerate() {
+            let mut plan = Vec::with_capacity(leg.coordinate_count());
+            for k in 0..leg.coordinate_count() {
+                let joint = leg.joint_of(k);
+                let mut step = Step {
+                    bars: None,
+                    link: None,
+                };
+                if let (Some(pa), Motion::Parallelogram { axis, bar }) =
+                    (leg.parallelogram_bars(joint), leg.motion(k))
+                {
+                    let body = |side| ChainBody::Bar {
+                        leg: i,
+                        joint,
+                        side,
+                    };
+                    if let Some(rigid) = bodies::link_body(&pa.bar, body(0))? {
+                        let across = axis.cross(&bar).normalize() * (0.5 * pa.width);
+                        step.bars = Some((bodies.len(), [-across, across]));
+                        bodies.extend([rigid, rigid]);
+                        list.extend([body(0), body(1)]);
+                    }
+                }
+                let last = leg.coordinates_of_joint(joint).end == k + 1;
+                if let (true, Some(link)) = (last, leg.link(joint)) {
+                    let which = ChainBody::Link { leg: i, joint };
+                    if let Some(rigid) = bodies::link_body(link, which)? {
+                        step.link = Some(bodies.len());
+                        bodies.push(rigid);
+                        list.push(which);
+                    }
+                }
+                plan.push(step);
+            }
+            steps.push(plan);
+        }
+        let platform = platform_body(&mechanism)?.map(|rigid| {
+            bodies.push(rigid);
+            list.push(ChainBody::Platform);
+            bodies.len() - 1
+        });
+        if bodies.is_empty() {
+            return Err(DynamicsError::NoInertia {
+                mechanism: model.description().name.clone(),
+            });
+        }
+        Ok(Self {
+            mechanism,
+            gravity,
+            bodies,
+            list,
+            steps,
+            platform,
+        })
+    }
+
+    /// The described body of each body index.
+    #[must_use]
+    pub fn body_list(&self) -> &[ChainBody] {
+        &self.list
+    }
+
+    /// The body index of `body`, if it is a body of the model (it has a mass).
+    #[must_use]
+    pub fn body_index(&self, body: ChainBody) -> Option<usize> {
+        self.list.iter().position(|b| *b == body)
+    }
+
+    /// The same model under the gravity field `gravity`.
+    #[must_use]
+    pub fn with_gravity(mut self, gravity: Gravity) -> Self {
+        self.gravity = gravity;
+        self
+    }
+
+    /// Total mass of the moving bodies (kg).
+    #[must_use]
+    pub fn moving_mass(&self) -> f64 {
+        self.bodies.iter().map(RigidBody::mass).sum()
+    }
+}
+
+/// The platform assembled from the description's `platform` body and every leg's
+/// `platform_link`, placed by its attachment (for a leg ending in a spherical joint, the
+/// part of the platform around the joint's centre).
+fn platform_body<const N: usize>(mechanism: &ChainMechanism<N>) -> Result<Option<RigidBody>> {
+    let model = mechanism.model();
+    let mut parts = Vec::new();
+    if let Some(body) = model.platform_body() {
+        if let Some(rigid) = bodies::link_body(body, ChainBody::Platform)? {
+            parts.push((rigid, Isometry3::identity()));
+        }
+    }
+    for leg in model.legs() {
+        if let Some(link) = leg.platform_link() {
+            if let Some(rigid) = bodies::link_body(link, ChainBody::Platform)? {
+                parts.push((rigid, *leg.attachment()));
+            }
+        }
+    }
+    match parts.as_slice() {
+        [] => Ok(None),
+        _ => RigidBody::assembled(&parts)
+            .map(Some)
+            .map_err(|source| DynamicsError::InvalidBody {
+                body: ChainBody::Platform,
+                source: Box::new(source),
+            }),
+    }
+}
+
+/// The base frame of a leg, at rest.
+fn at_rest<const N: usize>(frame: &Isometry3<f64>) -> BodyMotion<N> {
+    let zero = Vector3::zeros();
+    let mut motion =
+        BodyMotion::translating(frame.translation.vector, zero, zero, SMatrix::zeros());
+    motion.rotation = frame.rotation.to_rotation_matrix();
+    motion
+}
+
+/// The frame fixed to the same body at `p` (current frame axes): the shift of the module
+/// documentation.
+fn shift<const N: usize>(f: &mut BodyMotion<N>, p: &Vector3<f64>) {
+    let r = f.rotation * p;
+    let (w, alpha) = (f.angular_velocity, f.angular_acceleration);
+    f.origin += r;
+    f.linear_velocity += w.cross(&r);
+    f.linear_acceleration += alpha.cross(&r) + w.cross(&w.cross(&r));
+    let jv = f.jacobian.fixed_rows::<3>(3) - r.cross_matrix() * f.jacobian.fixed_rows::<3>(0);
+    f.jacobian.fixed_rows_mut::<3>(3).copy_from(&jv);
+}
+
+/// Rate, acceleration and rate per unit actuated rate of one coordinate.
+struct CoordinateRate<'a, const N: usize> {
+    q: f64,
+    rate: f64,
+    acceleration: f64,
+    per_actuated: &'a nalgebra::RowSVector<f64, N>,
+}
+
+/// A turn about the unit axis `axis` (current frame) by the coordinate `c`.
+fn turn<const N: usize>(f: &mut BodyMotion<N>, axis: &Vector3<f64>, c: &CoordinateRate<'_, N>) {
+    let s = f.rotation * axis;
+    f.angular_acceleration += f.angular_velocity.cross(&s) * c.rate + s * c.acceleration;
+    f.angular_velocity += s * c.rate;
+    f.rotation *= Rotation3::from_scaled_axis(axis * c.q);
+    let jw = f.jacobian.fixed_rows::<3>(0) + s * c.per_actuated;
+    f.jacobian.fixed_rows_mut::<3>(0).copy_from(&jw);
+}
+
+/// The motion of coordinate `c` applied to the frame `f` (module documentation).
+fn advance<const N: usize>(f: &mut BodyMotion<N>, motion: Motion, c: &CoordinateRate<'_, N>) {
+    match motion {
+        Motion::Revolute(axis) => turn(f, &axis, c),
+        Motion::Prismatic(axis) => {
+            shift(f, &(axis * c.q));
+            let s = f.rotation * axis;
+            f.linear_acceleration +=
+                f.angular_velocity.cross(&s) * (2.0 * c.rate) + s * c.acceleration;
+            f.linear_velocity += s * c.rate;
+            let jv = f.jacobian.fixed_rows::<3>(3) + s * c.per_actuated;
+            f.jacobian.fixed_rows_mut::<3>(3).copy_from(&jv);
+        }
+        Motion::Parallelogram { axis, bar } => {
+            let s = f.rotation * axis;
+            let r = f.rotation * (UnitQuaternion::from_scaled_axis(axis * c.q) * bar);
+            let w = f.angular_velocity;
+            let w_r = w + s * c.rate;
+            let alpha_r = f.angular_acceleration + w.cross(&s) * c.rate + s * c.acceleration;
+            f.origin += r;
+            f.linear_velocity += w_r.cross(&r);
+            f.linear_acceleration += alpha_r.cross(&r) + w_r.cross(&w_r.cross(&r));
+            let jv = f.jacobian.fixed_rows::<3>(3)
+                - r.cross_matrix() * f.jacobian.fixed_rows::<3>(0)
+                + s.cross(&r) * c.per_actuated;
+            f.jacobian.fixed_rows_mut::<3>(3).copy_from(&jv);
+        }
+    }
+}
+
+/// The fixed placement `place` (current frame) applied to `f`.
+fn place<const N: usize>(f: &mut BodyMotion<N>, place: &Isometry3<f64>) {
+    shift(f, &place.translation.vector);
+    f.rotation *= place.rotation.to_rotation_matrix();
+}
+
+impl<const N: usize> ChainDynamics<N> {
+    /// Visits the bodies of leg `i` (recursion of the module documentation).
+    fn visit_leg(
+        &self,
+        i: usize,
+        leg: &Leg,
+        motion: &ChainMotion<N>,
+        per_actuated: &SMatrix<f64, MAX_LEG_COORDINATES, N>,
+        visit: &mut dyn FnMut(usize, &BodyMotion<N>),
+    ) {
+        let mut frame = at_rest::<N>(leg.base());
+        for (k, step) in self.steps[i].iter().enumerate() {
+            let row = per_actuated.row(k).into_owned();
+            let c = CoordinateRate {
+                q: motion.coordinates[i][k],
+                rate: motion.rates[i][k],
+                acceleration: motion.accelerations[i][k],
+                per_actuated: &row,
+            };
+            let kind = leg.motion(k);
+            if let (Some((first, offsets)), Motion::Parallelogram { axis, .. }) = (step.bars, kind)
+            {
+                for (side, offset) in offsets.iter().enumerate() {
+                    let mut bar = frame;
+                    shift(&mut bar, offset);
+                    turn(&mut bar, &axis, &c);
+                    visit(first + side, &bar);
+                }
+            }
+            advance(&mut frame, kind, &c);
+            if let Some(index) = step.link {
+                visit(index, &frame);
+            }
+            place(&mut frame, leg.placement(k));
+        }
+    }
+}
+
+impl<const N: usize> BodyKinematics<N> for ChainDynamics<N> {
+    type Mechanism = ChainMechanism<N>;
+
+    fn mechanism(&self) -> &ChainMechanism<N> {
+        &self.mechanism
+    }
+
+    fn bodies(&self) -> &[RigidBody] {
+        &self.bodies
+    }
+
+    /// The recursion of the [module documentation](self), from
+    /// [`ChainMechanism::motion`]; allocates nothing.
+    fn for_each_body_motion(
+        &self,
+        state: &MotionState<N>,
+        visit: &mut dyn FnMut(usize, &BodyMotion<N>),
+    ) -> Result<()> {
+        let (x, q) = (state.x(), state.q());
+        let forward = self.mechanism.jacobians(x, q)?.forward_kinematic()?;
+        let motion = self.mechanism.motion(x, q, state.xdot(), state.xddot())?;
+        for (i, leg) in self.mechanism.model().legs().iter().enumerate() {
+            let per_actuated = motion.rate_jacobians[i] * forward;
+            self.visit_leg(i, leg, &motion, &per_actuated, visit);
+        }
+        if let Some(index) = self.platform {
+            let mut jacobian = SMatrix::<f64, 6, N>::zeros();
+            for (j, (w, v)) in motion.platform_rates.iter().enumerate() {
+                for r in 0..3 {
+                    jacobian[(r, j)] = w[r];
+                    jacobian[(r + 3, j)] = v[r];
+                }
+            }
+            let ((w, v), (alpha, a)) = (motion.platform_velocity, motion.platform_acceleration);
+            let platform = BodyMotion {
+                rotation: motion.pose.rotation.to_rotation_matrix(),
+                origin: motion.pose.translation.vector,
+                angular_velocity: w,
+                linear_velocity: v,
+                angular_acceleration: alpha,
+                linear_acceleration: a,
+                jacobian: jacobian * forward,
+            };
+            visit(index, &platform);
+        }
+        Ok(())
+    }
+}
+
+impl<const N: usize> InverseDynamics<N> for ChainDynamics<N> {
+    fn gravity(&self) -> Gravity {
+        self.gravity
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Translation3;
+
+    #[test]
+    fn shift_keeps_the_jacobian_consistent() {
+        let mut f = at_rest::<1>(&Isometry3::from_parts(
+            Translation3::new(0.1, 0.2, 0.3),
+            UnitQuaternion::from_scaled_axis(Vector3::new(0.2, -0.1, 0.4)),
+        ));
+        let row = nalgebra::RowSVector::<f64, 1>::new(1.0);
+        let c = CoordinateRate {
+            q: 0.3,
+            rate: 1.0,
+            acceleration: 0.0,
+            per_actuated: &row,
+        };
+        turn(&mut f, &Vector3::z(), &c);
+        shift(&mut f, &Vector3::new(0.5, 0.0, 0.0));
+        let twist = f.jacobian.column(0);
+        assert!((twist.fixed_rows::<3>(0) - f.angular_velocity).norm() < 1e-15);
+        assert!((twist.fixed_rows::<3>(3) - f.linear_velocity).norm() < 1e-15);
+    }
+}
