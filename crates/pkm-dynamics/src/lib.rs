@@ -15,6 +15,7 @@ pub mod load;
 pub mod mechanisms;
 pub mod orienter;
 pub mod state;
+pub mod validation;
 
 pub use nalgebra as na;
 

@@ -643,9 +643,9 @@ impl BodyKinematics<3> for OrthoglideDynamics {
     /// [`Orthoglide::leg_kinematics`], against which the tests check every element), so its
     /// Jacobian is `(1 - k) e_i e_i^T + k A^-1 B`; the angular Jacobians follow from the
     /// gradients of `q2`, `q3` with respect to `u` and `udot = (A^-1 B - e_i e_i^T) rhodot / L_b`.
-    /// Body frames: the leg frame for the small sides (`y` along their axis), `x` along `u`
-    /// for the long sides (both are axisymmetric about these axes), the base frame for the
-    /// others.
+    /// Body frames: the leg frame turned by `-q2` about its `y` axis for the small sides (`y`
+    /// along their axis, turning with them), `x` along `u` for the long sides (both are
+    /// axisymmetric about these axes), the base frame for the others.
     fn for_each_body_motion(
         &self,
         state: &MotionState<3>,
@@ -672,6 +672,9 @@ impl BodyKinematics<3> for OrthoglideDynamics {
                 y,
                 axis,
             ]));
+            // small sides: the leg frame turned by -q2 about y, q2 = atan2(u_z, u_x) in leg axes
+            let q2 = link.u[i].atan2(link.u[(i + 1) % 3]);
+            let side_frame = leg_frame * Rotation3::from_axis_angle(&Vector3::y_axis(), -q2);
             // long sides: x along u, z along u x y (|u x y| = cos q3 > 0)
             let bar_z = link.u.cross(&y) / link.cos_q3;
             let bar_frame = Rotation3::from_basis_unchecked(&[link.u, bar_z.cross(&link.u), bar_z]);
@@ -685,7 +688,7 @@ impl BodyKinematics<3> for OrthoglideDynamics {
                     Spin::None => (Rotation3::identity(), (Vector3::zeros(), Vector3::zeros())),
                     Spin::Side => {
                         jacobian.fixed_view_mut::<3, 3>(0, 0).copy_from(&side_jac);
-                        (leg_frame, link.side)
+                        (side_frame, link.side)
                     }
                     Spin::Bar => {
                         jacobian.fixed_view_mut::<3, 3>(0, 0).copy_from(&bar_jac);
