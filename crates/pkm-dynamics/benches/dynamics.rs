@@ -8,8 +8,11 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use pkm_dynamics::inverse::virtual_work;
 use pkm_dynamics::{
-    BodyKinematics, CuttingForces, InverseDynamics, MotionState, OrthoglideDynamics, WristDynamics,
+    BodyKinematics, ChainDynamics, CuttingForces, Gravity, InverseDynamics, MotionState,
+    OrthoglideDynamics, WristDynamics,
 };
+use pkm_kinematics::Mechanism;
+use pkm_kinematics::chain::{ChainMechanism, ChainModel};
 use pkm_kinematics::mechanisms::wrist::DirectionMotion;
 use pkm_kinematics::trajectory::{ToolTrajectory, TrajectoryII};
 use pkm_kinematics::{SphericalWrist, WorkingMode};
@@ -71,6 +74,49 @@ fn orthoglide(c: &mut Criterion) {
     group.finish();
 }
 
+/// The chain Orthoglide (`examples/mechanisms/orthoglide_dynamics.toml`) against
+/// `OrthoglideDynamics` at the same state (issue 15: within 3x per sample).
+fn chain_orthoglide(c: &mut Criterion) {
+    let hand = OrthoglideDynamics::orthoglide_3axis().unwrap();
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/mechanisms/orthoglide_dynamics.toml"
+    );
+    let model = ChainModel::from_toml_file(std::path::Path::new(path)).unwrap();
+    let chain = ChainDynamics::new(ChainMechanism::new(model).unwrap(), Gravity::down_z()).unwrap();
+    let traj = TrajectoryII::new(hand.mechanism().workspace().centre(), 0.05, 0.0, 1.0).unwrap();
+    let tip = traj.tool_state_at(0.37 * traj.duration()).unwrap().tip;
+    let state =
+        MotionState::from_operational(hand.mechanism(), tip.x, tip.xdot, tip.xddot, WorkingMode(0))
+            .unwrap();
+    let mut group = c.benchmark_group("chain_orthoglide");
+    group.bench_function("OrthoglideDynamics::evaluate (baseline)", |b| {
+        b.iter(|| hand.evaluate(black_box(&state), &[]))
+    });
+    group.bench_function("OrthoglideDynamics generic virtual work", |b| {
+        b.iter(|| virtual_work(&hand, black_box(&state), &[]))
+    });
+    group.bench_function("ChainDynamics::evaluate", |b| {
+        b.iter(|| chain.evaluate(black_box(&state), &[]))
+    });
+    let mechanism = chain.mechanism();
+    group.bench_function(
+        "ChainMechanism::motion (leg coordinates, rates, accelerations)",
+        |b| {
+            b.iter(|| {
+                mechanism.motion(black_box(state.x()), state.q(), state.xdot(), state.xddot())
+            })
+        },
+    );
+    group.bench_function("ChainMechanism::leg_coordinates (passive solve)", |b| {
+        b.iter(|| mechanism.leg_coordinates(black_box(state.x()), state.q()))
+    });
+    group.bench_function("ChainMechanism::jacobians", |b| {
+        b.iter(|| mechanism.jacobians(black_box(state.x()), state.q()))
+    });
+    group.finish();
+}
+
 fn wrist(c: &mut Criterion) {
     let model = WristDynamics::orthoglide().unwrap();
     let traj = TrajectoryII::new(Vector3::zeros(), 0.15, 45f64.to_radians(), 1.0).unwrap();
@@ -99,6 +145,6 @@ fn wrist(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(30).measurement_time(std::time::Duration::from_secs(2)).warm_up_time(std::time::Duration::from_millis(500));
-    targets = orthoglide, wrist
+    targets = orthoglide, chain_orthoglide, wrist
 }
 criterion_main!(benches);

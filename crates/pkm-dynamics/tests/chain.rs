@@ -134,6 +134,7 @@ fn orthoglide_chain_equals_orthoglide_dynamics_along_the_thesis_trajectories() {
         let got = chain.evaluate(&state, &[]).unwrap();
         worst = worst.max(deviation(&got, &expected));
     }
+    println!("chain Orthoglide vs OrthoglideDynamics: worst relative deviation {worst:.1e}");
     assert!(worst < 1e-9, "worst relative deviation {worst:e}");
 }
 
