@@ -173,3 +173,27 @@ fn chain_dynamics_is_send_and_sync() {
     fn check<T: Send + Sync>() {}
     check::<ChainDynamics<3>>();
 }
+
+#[test]
+fn singular_postures_give_the_singularity_errors() {
+    // p = (0, 0, L), rho = 0: the link of leg X is along its y axis (the hand model's serial
+    // singularity cos q3 = 0) and B_00 = u_0 . e_0 = 0
+    let hand = OrthoglideDynamics::orthoglide_3axis().unwrap();
+    let chain = chain::<3>("orthoglide_dynamics", Gravity::down_z());
+    let zero = Vector::<3>::zeros();
+    let state =
+        MotionState::new(Vector3::new(0.0, 0.0, 0.31), zero, zero, zero, zero, zero).unwrap();
+    let singular = |r: Result<DynamicsSample<3>, DynamicsError>| {
+        matches!(
+            r,
+            Err(DynamicsError::Kinematics(
+                pkm_kinematics::KinematicsError::Singular {
+                    kind: pkm_kinematics::Singularity::Serial,
+                    ..
+                }
+            ))
+        )
+    };
+    assert!(singular(hand.evaluate(&state, &[])));
+    assert!(singular(chain.evaluate(&state, &[])));
+}

@@ -37,8 +37,8 @@
 mod bodies;
 
 use nalgebra::{Isometry3, Rotation3, SMatrix, UnitQuaternion, Vector3};
-use pkm_kinematics::Mechanism;
 use pkm_kinematics::chain::{ChainMechanism, ChainMotion, Leg, MAX_LEG_COORDINATES, Motion};
+use pkm_kinematics::{KinematicsError, Mechanism, Singularity, inverse_condition_number};
 
 pub use bodies::ChainBody;
 
@@ -325,13 +325,26 @@ impl<const N: usize> BodyKinematics<N> for ChainDynamics<N> {
 
     /// The recursion of the [module documentation](self), from
     /// [`ChainMechanism::motion`]; allocates nothing.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`]: serial where `B` has a zero entry (a leg's passive
+    /// rates are then undetermined), parallel where `J = B^-1 A` cannot be inverted;
+    /// [`KinematicsError::NonFinite`].
     fn for_each_body_motion(
         &self,
         state: &MotionState<N>,
         visit: &mut dyn FnMut(usize, &BodyMotion<N>),
     ) -> Result<()> {
         let (x, q) = (state.x(), state.q());
-        let forward = self.mechanism.jacobians(x, q)?.forward_kinematic()?;
+        // J = B^-1 A refuses a serial singularity (B_ii = 0, where the leg's passive rates
+        // are undetermined), its inverse a parallel one
+        let jacobian = self.mechanism.jacobian(x, q)?;
+        let forward = jacobian
+            .try_inverse()
+            .ok_or_else(|| KinematicsError::Singular {
+                kind: Singularity::Parallel,
+                inverse_condition: inverse_condition_number(&jacobian),
+            })?;
         let motion = self.mechanism.motion(x, q, state.xdot(), state.xddot())?;
         for (i, leg) in self.mechanism.model().legs().iter().enumerate() {
             let per_actuated = motion.rate_jacobians[i] * forward;
