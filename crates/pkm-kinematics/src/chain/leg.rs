@@ -714,14 +714,35 @@ impl Leg {
         self.least_squares(jac, *t, l)
     }
 
+    /// Least-squares rates of the coordinates at `q` per unit rate of each platform twist
+    /// `twists[j]` (taken at the end point): column `j` is [`rates`](Self::rates) for
+    /// `twists[j]`, from one factorization.
+    pub(crate) fn rate_jacobian<const N: usize>(
+        &self,
+        q: &LegCoordinates,
+        twists: &[Twist; N],
+        l: f64,
+    ) -> SMatrix<f64, MAX, N> {
+        let (jac, _, _) = self.twists(q);
+        let rhs = SMatrix::<f64, 6, N>::from_fn(|r, j| twists[j][r]);
+        self.least_squares_columns(jac, rhs, l)
+    }
+
     /// Least-squares solution of `jac z = rhs` (columns: the coordinates' twists at the end
     /// point; only the velocity rows for a final spherical joint), in rows `(omega; v / l)`.
-    fn least_squares(
+    fn least_squares(&self, jac: SMatrix<f64, 6, MAX>, rhs: Twist, l: f64) -> LegCoordinates {
+        let sol = self.least_squares_columns(jac, rhs, l);
+        self.coordinates_from(&sol.as_slice()[..self.coordinates.len()])
+    }
+
+    /// [`least_squares`](Self::least_squares) for `M` right-hand sides at once (unused rows
+    /// of the solution zero; all zero where the normal equations are singular).
+    fn least_squares_columns<const M: usize>(
         &self,
         mut jac: SMatrix<f64, 6, MAX>,
-        mut rhs: Twist,
+        mut rhs: SMatrix<f64, 6, M>,
         l: f64,
-    ) -> LegCoordinates {
+    ) -> SMatrix<f64, MAX, M> {
         let n = self.coordinates.len();
         if self.spherical_end {
             jac.fixed_rows_mut::<3>(0).fill(0.0);
@@ -737,10 +758,11 @@ impl Leg {
             h[(k, k)] = 1.0;
         }
         let g = jac.transpose() * rhs;
-        let sol = solve(&h, &g).unwrap_or_default();
-        let mut out = self.coordinates_from(&[]);
-        out.values[..n].copy_from_slice(&sol.as_slice()[..n]);
-        out
+        let mut sol = solve(&h, &g).unwrap_or_else(SMatrix::zeros);
+        for k in n..MAX {
+            sol.row_mut(k).fill(0.0);
+        }
+        sol
     }
 
     /// Least-squares accelerations of the coordinates at `(q, qdot)` for which the leg's end

@@ -323,16 +323,8 @@ impl<const N: usize> ChainMechanism<N> {
         let mut rates = [LegCoordinates::default(); N];
         let mut accelerations = [LegCoordinates::default(); N];
         for (i, leg) in self.model.legs().iter().enumerate() {
-            let twists = platform.twists(i);
-            let mut values = [0.0; MAX_LEG_COORDINATES];
-            for (j, twist) in twists.iter().enumerate() {
-                let column = leg.rates(&coordinates[i], twist, l);
-                for (k, r) in column.as_slice().iter().enumerate() {
-                    rate_jacobians[i][(k, j)] = *r;
-                    values[k] += r * xdot[j];
-                }
-            }
-            rates[i] = leg.coordinates_of(&values);
+            rate_jacobians[i] = leg.rate_jacobian(&coordinates[i], &platform.twists(i), l);
+            rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
             accelerations[i] = leg.accelerations(&coordinates[i], &rates[i], &motion, l);
         }
         Ok(ChainMotion {
