@@ -3,7 +3,11 @@
 //! 2.4) at random states, `orthoglide_dynamics.toml` against `OrthoglideDynamics` (Table 4.3)
 //! along the thesis trajectories Traj-I and Traj-II (fig. 3.33), to 1e-9 relative.
 
+mod common;
+
 use std::path::PathBuf;
+
+use common::{orthoglide_states, orthoglide_trajectories};
 
 use nalgebra::Vector3;
 use pkm_dynamics::{
@@ -11,7 +15,6 @@ use pkm_dynamics::{
     InverseDynamics, MotionState, OrthoglideDynamics, Prr3Dynamics, Prr3Masses,
 };
 use pkm_kinematics::chain::{ChainMechanism, ChainModel, MechanismDescription};
-use pkm_kinematics::trajectory::{ToolTrajectory, TrajectoryI, TrajectoryII};
 use pkm_kinematics::validation::property_cases;
 use pkm_kinematics::{Prr3, Vector, WorkingMode};
 use proptest::prelude::*;
@@ -96,30 +99,6 @@ proptest! {
     }
 }
 
-fn orthoglide_states(model: &OrthoglideDynamics, count: usize) -> Vec<MotionState<3>> {
-    // the 3-axis' trajectories of tests/orthoglide.rs: R = 0.05 m about the workspace centre
-    let c = model.mechanism().workspace().centre();
-    let trajectories: [Box<dyn ToolTrajectory>; 3] = [
-        Box::new(TrajectoryI::new(c, 0.05, 90f64.to_radians(), 1.0).unwrap()),
-        Box::new(TrajectoryI::new(c, 0.05, 45f64.to_radians(), 1.0).unwrap()),
-        Box::new(TrajectoryII::new(c, 0.05, 45f64.to_radians(), 1.0).unwrap()),
-    ];
-    trajectories
-        .iter()
-        .flat_map(|traj| traj.sample_tool(count).unwrap())
-        .map(|s| {
-            MotionState::from_operational(
-                model.mechanism(),
-                s.tip.x,
-                s.tip.xdot,
-                s.tip.xddot,
-                WorkingMode(0),
-            )
-            .unwrap()
-        })
-        .collect()
-}
-
 #[test]
 fn orthoglide_chain_equals_orthoglide_dynamics_along_the_thesis_trajectories() {
     let hand = OrthoglideDynamics::orthoglide_3axis().unwrap();
@@ -129,7 +108,12 @@ fn orthoglide_chain_equals_orthoglide_dynamics_along_the_thesis_trajectories() {
     let total: f64 = hand.bodies().iter().map(|b| b.mass()).sum();
     assert!((chain.moving_mass() - total).abs() < 1e-12 * total);
     let mut worst = 0.0f64;
-    for state in orthoglide_states(&hand, 40) {
+    // the 3-axis' trajectories of tests/orthoglide.rs: R = 0.05 m about the workspace centre
+    let states = orthoglide_trajectories(&hand, 0.05)
+        .iter()
+        .flat_map(|traj| orthoglide_states(&hand, traj.as_ref(), 40))
+        .collect::<Vec<_>>();
+    for state in states {
         let expected = hand.evaluate(&state, &[]).unwrap();
         let got = chain.evaluate(&state, &[]).unwrap();
         worst = worst.max(deviation(&got, &expected));

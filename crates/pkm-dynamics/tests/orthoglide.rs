@@ -5,7 +5,9 @@
 mod common;
 
 use common::{
-    Rotated, mass_matrix_errors, power_balance_error, statics_error, time_derivative_errors,
+    Rotated, mass_matrix_errors, orthoglide_states as states,
+    orthoglide_trajectories as trajectories, power_balance_error, statics_error,
+    time_derivative_errors,
 };
 use nalgebra::{Rotation3, Unit, Vector3};
 use pkm_dynamics::inverse::virtual_work;
@@ -27,15 +29,6 @@ fn presets() -> [(OrthoglideDynamics, f64); 2] {
     ]
 }
 
-fn trajectories(model: &OrthoglideDynamics, radius: f64) -> Vec<Box<dyn ToolTrajectory>> {
-    let c = model.mechanism().workspace().centre();
-    vec![
-        Box::new(TrajectoryI::new(c, radius, 90f64.to_radians(), 1.0).unwrap()),
-        Box::new(TrajectoryI::new(c, radius, 45f64.to_radians(), 1.0).unwrap()),
-        Box::new(TrajectoryII::new(c, radius, 45f64.to_radians(), 1.0).unwrap()),
-    ]
-}
-
 /// Traj-I of fig. 3.33 at 45 deg about the workspace centre.
 fn traj_i_45(model: &OrthoglideDynamics, radius: f64) -> TrajectoryI {
     TrajectoryI::new(
@@ -45,27 +38,6 @@ fn traj_i_45(model: &OrthoglideDynamics, radius: f64) -> TrajectoryI {
         1.0,
     )
     .unwrap()
-}
-
-fn states(
-    model: &OrthoglideDynamics,
-    traj: &dyn ToolTrajectory,
-    count: usize,
-) -> Vec<MotionState<3>> {
-    traj.sample_tool(count)
-        .unwrap()
-        .iter()
-        .map(|s| {
-            MotionState::from_operational(
-                model.mechanism(),
-                s.tip.x,
-                s.tip.xdot,
-                s.tip.xddot,
-                WorkingMode(0),
-            )
-            .unwrap()
-        })
-        .collect()
 }
 
 #[test]

@@ -4,10 +4,12 @@
 #![allow(dead_code)]
 
 use nalgebra::{Matrix2, Rotation3, SMatrix, Vector2, Vector3};
+use pkm_dynamics::OrthoglideDynamics;
 use pkm_dynamics::{
     BodyKinematics, BodyMotion, ExternalWrench, Gravity, InverseDynamics, MotionState, Result,
     RigidBody,
 };
+use pkm_kinematics::trajectory::{ToolTrajectory, TrajectoryI, TrajectoryII};
 use pkm_kinematics::{
     CoordinateKind, Jacobians, JointLimits, KinematicsError, Matrix, Mechanism, NewtonSettings,
     Vector, WorkingMode,
@@ -382,4 +384,40 @@ pub fn mass_matrix_errors<const N: usize, D: InverseDynamics<N>>(
     let tq = 0.5 * state.qdot().dot(&(mq * state.qdot()));
     let tx = 0.5 * state.xdot().dot(&(mx * state.xdot()));
     (rel(tq, t, 1e-12), rel(tx, t, 1e-12))
+}
+
+/// Traj-I phi = 90 and 45 deg and Traj-II gamma = 45 deg (fig. 3.33) of radius `radius`
+/// about the workspace centre of `model`.
+pub fn orthoglide_trajectories(
+    model: &OrthoglideDynamics,
+    radius: f64,
+) -> Vec<Box<dyn ToolTrajectory>> {
+    let c = model.mechanism().workspace().centre();
+    vec![
+        Box::new(TrajectoryI::new(c, radius, 90f64.to_radians(), 1.0).unwrap()),
+        Box::new(TrajectoryI::new(c, radius, 45f64.to_radians(), 1.0).unwrap()),
+        Box::new(TrajectoryII::new(c, radius, 45f64.to_radians(), 1.0).unwrap()),
+    ]
+}
+
+/// `count` motion states of `model` along `traj` in working mode 0.
+pub fn orthoglide_states(
+    model: &OrthoglideDynamics,
+    traj: &dyn ToolTrajectory,
+    count: usize,
+) -> Vec<MotionState<3>> {
+    traj.sample_tool(count)
+        .unwrap()
+        .iter()
+        .map(|s| {
+            MotionState::from_operational(
+                model.mechanism(),
+                s.tip.x,
+                s.tip.xdot,
+                s.tip.xddot,
+                WorkingMode(0),
+            )
+            .unwrap()
+        })
+        .collect()
 }
