@@ -10,9 +10,13 @@
 //!   the frame in which the joint's `to_next` placement is written. A beam of the link runs by
 //!   default from the frame's origin to the next joint's origin (`to_next.position`).
 //! * The **bars of a parallelogram** (`Pa`) are its two long sides, at `-width/2` and
-//!   `+width/2` along the hinge axis from the joint's origin; bar `k`'s frame is the joint's
-//!   frame before its motion, shifted by `(k - 1/2) width` along the axis and turned by the
-//!   coordinate `q` about it, so that the bar runs from its origin along `bar`. The link of a
+//!   `+width/2` from the joint's origin across the parallelogram, along
+//!   `n = axis x bar / |axis x bar|` (in its plane, normal to the long sides at `q = 0`; the
+//!   hinge `axis` is normal to that plane, so the sides are spaced along `n`, not along the
+//!   axis): bar `k`'s frame (`k` = 0, 1) is the joint's frame before its motion, shifted by
+//!   `(k - 1/2) width n` and turned by the coordinate `q` about the hinge axis, so that the
+//!   bar runs from its origin along `bar`. For the Orthoglide (hinges along the leg's `z`,
+//!   `bar` along `x`), `n` is the leg's `y`, the direction of the small sides. The link of a
 //!   `Pa` joint is its far side, which translates.
 //! * A **leg's platform link** is the part of the platform that the leg's end carries (the
 //!   3-PRR's platform bars `C_i P`); its frame is the leg's end frame and a beam runs by
