@@ -11,8 +11,8 @@ use common::{orthoglide_states, orthoglide_trajectories};
 
 use nalgebra::Vector3;
 use pkm_dynamics::{
-    BodyKinematics, ChainBody, ChainDynamics, DynamicsError, DynamicsSample, Gravity,
-    InverseDynamics, MotionState, OrthoglideDynamics, Prr3Dynamics, Prr3Masses,
+    BodyKinematics, ChainBody, ChainDynamics, DynamicsError, DynamicsSample, ExternalWrench,
+    Gravity, InverseDynamics, MotionState, OrthoglideDynamics, Prr3Dynamics, Prr3Masses,
 };
 use pkm_kinematics::chain::{ChainMechanism, ChainModel, MechanismDescription};
 use pkm_kinematics::validation::property_cases;
@@ -94,6 +94,16 @@ proptest! {
         let expected = hand.evaluate(&state, &[]).unwrap();
         let got = chain.evaluate(&state, &[]).unwrap();
         prop_assert!(deviation(&got, &expected) < 1e-9, "{got:?}\n{expected:?}");
+        // a force at a point of the platform, addressed by the chain's body index (both
+        // platform frames are at P, turned by phi)
+        let platform = chain.body_index(ChainBody::Platform).unwrap();
+        let wrench = |body| {
+            ExternalWrench::new(body, Vector3::new(0.1, 0.05, 0.0), Vector3::new(a[0], -v[1], 0.0) * 50.0, Vector3::new(0.0, 0.0, 3.0 * v[2])).unwrap()
+        };
+        let expected = hand.evaluate(&state, &[wrench(6)]).unwrap();
+        let got = chain.evaluate(&state, &[wrench(platform)]).unwrap();
+        prop_assert!(deviation(&got, &expected) < 1e-9, "{got:?}\n{expected:?}");
+        prop_assert!((got.external_power - expected.external_power).abs() <= 1e-9 * expected.external_power.abs().max(1e-9));
         let (mc, mh) = (chain.joint_mass_matrix(&state).unwrap(), hand.joint_mass_matrix(&state).unwrap());
         prop_assert!((mc - mh).amax() < 1e-9 * mh.amax());
     }

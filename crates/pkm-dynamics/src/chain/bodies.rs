@@ -130,3 +130,105 @@ fn beam_body(beam: &LinkBeam) -> Result<(RigidBody, Isometry3<f64>)> {
     );
     Ok((body, place))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use pkm_kinematics::chain::MaterialProperties;
+
+    fn beam(section: Section, to: Vector3<f64>, section_y: Vector3<f64>) -> LinkBeam {
+        LinkBeam {
+            from: Vector3::new(0.1, -0.2, 0.05),
+            to,
+            section_y,
+            section,
+            material: MaterialProperties::ALUMINIUM,
+        }
+    }
+
+    #[test]
+    fn a_tube_along_any_direction_has_the_closed_form_moments() {
+        let (ro, ri) = (0.03, 0.02);
+        let b = beam(
+            Section::Tube {
+                outer_radius: ro,
+                inner_radius: ri,
+            },
+            Vector3::new(0.5, 0.3, -0.4),
+            Vector3::new(0.0, 0.8, 0.6),
+        );
+        let b = LinkBeam {
+            section_y: {
+                let d = (b.to - b.from).normalize();
+                (b.section_y - d * d.dot(&b.section_y)).normalize()
+            },
+            ..b
+        };
+        let link = Link {
+            mass: 0.0,
+            centre_of_mass: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+            beams: vec![b],
+            rigid: false,
+        };
+        let body = link_body(&link, ChainBody::Platform).unwrap().unwrap();
+        let l = b.length();
+        let m = 2700.0 * PI * (ro * ro - ri * ri) * l;
+        assert!((body.mass() - m).abs() < 1e-12 * m);
+        assert!((body.centre_of_mass() - (b.from + b.to) / 2.0).norm() < 1e-15);
+        // I = I_t (1 - d d^T) + I_a d d^T about the centre
+        let d = (b.to - b.from) / l;
+        let (axial, transverse) = (
+            m * (ro * ro + ri * ri) / 2.0,
+            m * (3.0 * (ro * ro + ri * ri) + l * l) / 12.0,
+        );
+        let expected =
+            (Matrix3::identity() - d * d.transpose()) * transverse + d * d.transpose() * axial;
+        assert!((body.inertia() - expected).amax() < 1e-12 * transverse);
+    }
+
+    #[test]
+    fn a_rectangle_has_its_sides_along_the_section_axes() {
+        let (w, h) = (0.01, 0.03);
+        let from = Vector3::new(0.1, -0.2, 0.05);
+        let b = beam(
+            Section::Rectangle {
+                width: w,
+                height: h,
+            },
+            from + Vector3::new(0.25, 0.0, 0.0),
+            Vector3::y(),
+        );
+        let link = Link {
+            mass: 0.0,
+            centre_of_mass: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+            beams: vec![b],
+            rigid: false,
+        };
+        let body = link_body(&link, ChainBody::Platform).unwrap().unwrap();
+        let m = 2700.0 * w * h * 0.25;
+        let i = body.inertia();
+        let expected = [
+            m * (w * w + h * h) / 12.0,
+            m * (h * h + 0.0625) / 12.0,
+            m * (w * w + 0.0625) / 12.0,
+        ];
+        for (k, e) in expected.iter().enumerate() {
+            assert!((i[(k, k)] - e).abs() < 1e-12 * expected[2], "{k}: {i}");
+        }
+        assert!(i[(0, 1)].abs() + i[(0, 2)].abs() + i[(1, 2)].abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_link_without_mass_is_no_body() {
+        let link = Link {
+            mass: 0.0,
+            centre_of_mass: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+            beams: Vec::new(),
+            rigid: false,
+        };
+        assert_eq!(link_body(&link, ChainBody::Platform), Ok(None));
+    }
+}
