@@ -403,12 +403,22 @@ impl Leg {
         q: &LegCoordinates,
     ) -> (SMatrix<f64, 6, MAX>, [Isometry3<f64>; MAX], Isometry3<f64>) {
         let (pre, end) = self.frames(q);
+        (self.twist_columns(q, &pre, &end), pre, end)
+    }
+
+    /// The twist columns of [`twists`](Self::twists) from the frames `(pre, end)` of `q`.
+    fn twist_columns(
+        &self,
+        q: &LegCoordinates,
+        pre: &[Isometry3<f64>; MAX],
+        end: &Isometry3<f64>,
+    ) -> SMatrix<f64, 6, MAX> {
         let point = end.translation.vector;
         let mut columns = SMatrix::<f64, 6, MAX>::zeros();
         for (k, frame) in pre.iter().enumerate().take(self.coordinates.len()) {
             columns.set_column(k, &self.twist(k, q.values[k], frame, &point));
         }
-        (columns, pre, end)
+        columns
     }
 
     /// Closure error `(dtheta; dp / l)` of the leg's end frame against `target`: rotation
@@ -443,7 +453,8 @@ impl Leg {
         l: f64,
     ) -> f64 {
         let n = self.coordinates.len();
-        let (_, end) = self.frames(q);
+        // the frames of the current q, kept from the accepted trial
+        let (mut pre, mut end) = self.frames(q);
         let mut r = self.residual(&end, target, l);
         let mut cost = r.norm_squared();
         let mut mu = 1e-9;
@@ -451,7 +462,7 @@ impl Leg {
             if cost.sqrt() <= TOLERANCE {
                 break;
             }
-            let (mut jac, _, _) = self.twists(q);
+            let mut jac = self.twist_columns(q, &pre, &end);
             for (k, &is_free) in free.iter().enumerate() {
                 let mut col = jac.column_mut(k);
                 if k >= n || !is_free {
@@ -484,11 +495,12 @@ impl Leg {
                 for k in 0..n {
                     trial.values[k] += step[k];
                 }
-                let (_, end) = self.frames(&trial);
-                let r_trial = self.residual(&end, target, l);
+                let (trial_pre, trial_end) = self.frames(&trial);
+                let r_trial = self.residual(&trial_end, target, l);
                 let c = r_trial.norm_squared();
                 if c < cost {
                     *q = trial;
+                    (pre, end) = (trial_pre, trial_end);
                     r = r_trial;
                     // a non-zero least-squares minimum: stop once it no longer decreases
                     accepted = cost - c > 1e-12 * cost;
