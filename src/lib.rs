@@ -26,6 +26,10 @@
 //!   Newton-Euler = virtual work to 1e-8, the 3-PRR masses of Table 2.4 within the rounding of
 //!   the printed radii; the Orthoglide inverse dynamics plus total and per-leg shaking forces at
 //!   one sample meets its target (< 2 us; 0.58 us measured idle, one fused pass).
+//!   The dynamics of any description with bodies (`ChainDynamics`) is **experimental**: it
+//!   equals the 3-PRR and Orthoglide hand models to 1e-9 and passes the contract checks of
+//!   `dynamics::validation`, but takes about 40 times the fused Orthoglide model per sample
+//!   (numerical passive joints).
 //! * [`motors`]: **mature.** Table 3.12 within 0.1 %, the catalogue of Tables 3.7 and 3.13,
 //!   sizing checks, the electric energy model. The chapter-3 selection reaches the thesis'
 //!   choice (M3 with `eta = 4/3`) with eq. (3.22) as printed; eq. (3.22) lacks a factor
