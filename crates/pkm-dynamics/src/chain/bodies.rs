@@ -136,6 +136,17 @@ mod tests {
     use super::*;
     use pkm_kinematics::chain::MaterialProperties;
 
+    /// A link made of the beams `beams` alone.
+    fn beam_link(beams: Vec<LinkBeam>) -> Link {
+        Link {
+            mass: 0.0,
+            centre_of_mass: Vector3::zeros(),
+            inertia: Matrix3::zeros(),
+            beams,
+            rigid: false,
+        }
+    }
+
     fn beam(section: Section, to: Vector3<f64>, section_y: Vector3<f64>) -> LinkBeam {
         LinkBeam {
             from: Vector3::new(0.1, -0.2, 0.05),
@@ -164,14 +175,9 @@ mod tests {
             },
             ..b
         };
-        let link = Link {
-            mass: 0.0,
-            centre_of_mass: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-            beams: vec![b],
-            rigid: false,
-        };
-        let body = link_body(&link, ChainBody::Platform).unwrap().unwrap();
+        let body = link_body(&beam_link(vec![b]), ChainBody::Platform)
+            .unwrap()
+            .unwrap();
         let l = b.length();
         let m = 2700.0 * PI * (ro * ro - ri * ri) * l;
         assert!((body.mass() - m).abs() < 1e-12 * m);
@@ -199,14 +205,9 @@ mod tests {
             from + Vector3::new(0.25, 0.0, 0.0),
             Vector3::y(),
         );
-        let link = Link {
-            mass: 0.0,
-            centre_of_mass: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-            beams: vec![b],
-            rigid: false,
-        };
-        let body = link_body(&link, ChainBody::Platform).unwrap().unwrap();
+        let body = link_body(&beam_link(vec![b]), ChainBody::Platform)
+            .unwrap()
+            .unwrap();
         let m = 2700.0 * w * h * 0.25;
         let i = body.inertia();
         let expected = [
@@ -222,13 +223,9 @@ mod tests {
 
     #[test]
     fn a_link_without_mass_is_no_body() {
-        let link = Link {
-            mass: 0.0,
-            centre_of_mass: Vector3::zeros(),
-            inertia: Matrix3::zeros(),
-            beams: Vec::new(),
-            rigid: false,
-        };
-        assert_eq!(link_body(&link, ChainBody::Platform), Ok(None));
+        assert_eq!(
+            link_body(&beam_link(Vec::new()), ChainBody::Platform),
+            Ok(None)
+        );
     }
 }
