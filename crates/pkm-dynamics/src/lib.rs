@@ -7,6 +7,7 @@
 )]
 
 pub mod body;
+pub mod chain;
 pub mod error;
 pub mod inverse;
 pub mod kinematics;
@@ -14,10 +15,12 @@ pub mod load;
 pub mod mechanisms;
 pub mod orienter;
 pub mod state;
+pub mod validation;
 
 pub use nalgebra as na;
 
 pub use body::RigidBody;
+pub use chain::{ChainBody, ChainDynamics};
 pub use error::{DynamicsError, Result};
 pub use inverse::{DynamicsSample, InverseDynamics};
 pub use kinematics::{BodyKinematics, BodyMotion};

@@ -11,9 +11,9 @@ use super::space::Twist;
 use crate::linalg::solve;
 use crate::mechanism::CoordinateKind;
 
-/// The motion of one coordinate, in the frame of its joint.
+/// The motion of one coordinate, in the frame of its joint (see [`Leg::motion`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Motion {
+pub enum Motion {
     /// Rotation `q` (rad) about the unit axis through the frame origin.
     Revolute(Vector3<f64>),
     /// Translation `q` (m) along the unit axis.
@@ -28,7 +28,9 @@ pub(crate) enum Motion {
 }
 
 impl Motion {
-    fn transform(&self, q: f64) -> Isometry3<f64> {
+    /// The transform from the joint frame to the frame after the motion by `q` (m or rad).
+    #[must_use]
+    pub fn transform(&self, q: f64) -> Isometry3<f64> {
         match *self {
             Self::Revolute(axis) => Isometry3::from_parts(
                 Translation3::identity(),
@@ -242,6 +244,21 @@ impl Leg {
         self.platform_link.as_ref()
     }
 
+    /// The motion of coordinate `k` in its joint frame (the frame before its motion, see
+    /// [`frames`](Self::frames)).
+    #[must_use]
+    pub fn motion(&self, k: usize) -> Motion {
+        self.coordinates[k].motion
+    }
+
+    /// The fixed placement of the next frame in the frame after the motion of coordinate `k`
+    /// (a joint's `to_next` after its last coordinate, the identity between the two
+    /// coordinates of a U or a C joint).
+    #[must_use]
+    pub fn placement(&self, k: usize) -> &Isometry3<f64> {
+        &self.coordinates[k].after
+    }
+
     /// Whether coordinate `k` is an angle (R, Pa, the rotations of U and C).
     #[must_use]
     pub fn is_angular(&self, k: usize) -> bool {
@@ -386,12 +403,22 @@ impl Leg {
         q: &LegCoordinates,
     ) -> (SMatrix<f64, 6, MAX>, [Isometry3<f64>; MAX], Isometry3<f64>) {
         let (pre, end) = self.frames(q);
+        (self.twist_columns(q, &pre, &end), pre, end)
+    }
+
+    /// The twist columns of [`twists`](Self::twists) from the frames `(pre, end)` of `q`.
+    fn twist_columns(
+        &self,
+        q: &LegCoordinates,
+        pre: &[Isometry3<f64>; MAX],
+        end: &Isometry3<f64>,
+    ) -> SMatrix<f64, 6, MAX> {
         let point = end.translation.vector;
         let mut columns = SMatrix::<f64, 6, MAX>::zeros();
         for (k, frame) in pre.iter().enumerate().take(self.coordinates.len()) {
             columns.set_column(k, &self.twist(k, q.values[k], frame, &point));
         }
-        (columns, pre, end)
+        columns
     }
 
     /// Closure error `(dtheta; dp / l)` of the leg's end frame against `target`: rotation
@@ -426,7 +453,8 @@ impl Leg {
         l: f64,
     ) -> f64 {
         let n = self.coordinates.len();
-        let (_, end) = self.frames(q);
+        // the frames of the current q, kept from the accepted trial
+        let (mut pre, mut end) = self.frames(q);
         let mut r = self.residual(&end, target, l);
         let mut cost = r.norm_squared();
         let mut mu = 1e-9;
@@ -434,7 +462,7 @@ impl Leg {
             if cost.sqrt() <= TOLERANCE {
                 break;
             }
-            let (mut jac, _, _) = self.twists(q);
+            let mut jac = self.twist_columns(q, &pre, &end);
             for (k, &is_free) in free.iter().enumerate() {
                 let mut col = jac.column_mut(k);
                 if k >= n || !is_free {
@@ -467,11 +495,12 @@ impl Leg {
                 for k in 0..n {
                     trial.values[k] += step[k];
                 }
-                let (_, end) = self.frames(&trial);
-                let r_trial = self.residual(&end, target, l);
+                let (trial_pre, trial_end) = self.frames(&trial);
+                let r_trial = self.residual(&trial_end, target, l);
                 let c = r_trial.norm_squared();
                 if c < cost {
                     *q = trial;
+                    (pre, end) = (trial_pre, trial_end);
                     r = r_trial;
                     // a non-zero least-squares minimum: stop once it no longer decreases
                     accepted = cost - c > 1e-12 * cost;
@@ -697,14 +726,35 @@ impl Leg {
         self.least_squares(jac, *t, l)
     }
 
+    /// Least-squares rates of the coordinates at `q` per unit rate of each platform twist
+    /// `twists[j]` (taken at the end point): column `j` is [`rates`](Self::rates) for
+    /// `twists[j]`, from one factorization.
+    pub(crate) fn rate_jacobian<const N: usize>(
+        &self,
+        q: &LegCoordinates,
+        twists: &[Twist; N],
+        l: f64,
+    ) -> SMatrix<f64, MAX, N> {
+        let (jac, _, _) = self.twists(q);
+        let rhs = SMatrix::<f64, 6, N>::from_fn(|r, j| twists[j][r]);
+        self.least_squares_columns(jac, rhs, l)
+    }
+
     /// Least-squares solution of `jac z = rhs` (columns: the coordinates' twists at the end
     /// point; only the velocity rows for a final spherical joint), in rows `(omega; v / l)`.
-    fn least_squares(
+    fn least_squares(&self, jac: SMatrix<f64, 6, MAX>, rhs: Twist, l: f64) -> LegCoordinates {
+        let sol = self.least_squares_columns(jac, rhs, l);
+        self.coordinates_from(&sol.as_slice()[..self.coordinates.len()])
+    }
+
+    /// [`least_squares`](Self::least_squares) for `M` right-hand sides at once (unused rows
+    /// of the solution zero; all zero where the normal equations are singular).
+    fn least_squares_columns<const M: usize>(
         &self,
         mut jac: SMatrix<f64, 6, MAX>,
-        mut rhs: Twist,
+        mut rhs: SMatrix<f64, 6, M>,
         l: f64,
-    ) -> LegCoordinates {
+    ) -> SMatrix<f64, MAX, M> {
         let n = self.coordinates.len();
         if self.spherical_end {
             jac.fixed_rows_mut::<3>(0).fill(0.0);
@@ -720,10 +770,11 @@ impl Leg {
             h[(k, k)] = 1.0;
         }
         let g = jac.transpose() * rhs;
-        let sol = solve(&h, &g).unwrap_or_default();
-        let mut out = self.coordinates_from(&[]);
-        out.values[..n].copy_from_slice(&sol.as_slice()[..n]);
-        out
+        let mut sol = solve(&h, &g).unwrap_or_else(SMatrix::zeros);
+        for k in n..MAX {
+            sol.row_mut(k).fill(0.0);
+        }
+        sol
     }
 
     /// Least-squares accelerations of the coordinates at `(q, qdot)` for which the leg's end
