@@ -1,0 +1,15 @@
+from ._pkm import (
+    PARALLEL as PARALLEL,
+    DesignError as DesignError,
+    Dynamics as Dynamics,
+    DynamicsError as DynamicsError,
+    InputError as InputError,
+    KinematicsError as KinematicsError,
+    Mechanism as Mechanism,
+    OrthoglidePlacement as OrthoglidePlacement,
+    PkmError as PkmError,
+    PlacementError as PlacementError,
+    Prr3Stiffness as Prr3Stiffness,
+    Prr3Study as Prr3Study,
+    StiffnessError as StiffnessError,
+)
