@@ -9,27 +9,27 @@ use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
 
 create_exception!(
-    _pkm,
+    pkm,
     PkmError,
     PyValueError,
     "Base class of every error of pkm (a ValueError): the message is the Rust error's."
 );
 create_exception!(
-    _pkm,
+    pkm,
     InputError,
     PkmError,
     "An input array of the wrong shape, or with a NaN or infinite entry."
 );
 create_exception!(
-    _pkm,
+    pkm,
     KinematicsError,
     PkmError,
     "An error of pkm-kinematics: unreachable pose, singularity, invalid mode or description."
 );
-create_exception!(_pkm, StiffnessError, PkmError, "An error of pkm-stiffness.");
-create_exception!(_pkm, DynamicsError, PkmError, "An error of pkm-dynamics.");
-create_exception!(_pkm, DesignError, PkmError, "An error of pkm-design.");
-create_exception!(_pkm, PlacementError, PkmError, "An error of pkm-pathplace.");
+create_exception!(pkm, StiffnessError, PkmError, "An error of pkm-stiffness.");
+create_exception!(pkm, DynamicsError, PkmError, "An error of pkm-dynamics.");
+create_exception!(pkm, DesignError, PkmError, "An error of pkm-design.");
+create_exception!(pkm, PlacementError, PkmError, "An error of pkm-pathplace.");
 
 /// Adds the exception classes to the module.
 ///
