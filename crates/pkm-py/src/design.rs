@@ -116,6 +116,44 @@ impl Prr3Study {
         self.synthesis.family().constraint_names()
     }
 
+    /// pkm-moo's NSGA-II on the study (`Synthesis::run_nsga2`): a scrambled Sobol initial
+    /// population of `pop_size` designs, `generations` generations (the initial one
+    /// included), i.e. `pop_size * generations` evaluations; the result depends only on
+    /// `seed`, not on the number of threads. A dict with the feasible non-dominated designs
+    /// `front_x` `(k, d)` (m), their physical `front_objectives` `(k, m)` and
+    /// `front_constraints` `(k, c)`, and the counts `n_evaluations`, `n_failed`. Raises
+    /// `DesignError` for settings the optimizer refuses (e.g. beyond the study's limits).
+    #[pyo3(signature = (pop_size, generations, seed))]
+    fn run_nsga2<'py>(
+        &self,
+        py: Python<'py>,
+        pop_size: usize,
+        generations: usize,
+        seed: u64,
+    ) -> PyResult<Bound<'py, PyDict>> {
+        let synthesis = &self.synthesis;
+        let result = py
+            .detach(|| synthesis.run_nsga2(pop_size, generations, seed))
+            .map_err(error::design)?;
+        let family = synthesis.family();
+        let (d, m, c) = (
+            family.dimension(),
+            family.objectives().len(),
+            family.constraint_names().len(),
+        );
+        let front = &result.front;
+        let x: Vec<&[f64]> = front.iter().map(|r| r.x.as_slice()).collect();
+        let f: Vec<&[f64]> = front.iter().map(|r| r.objectives.as_slice()).collect();
+        let g: Vec<&[f64]> = front.iter().map(|r| r.constraints.as_slice()).collect();
+        let dict = PyDict::new(py);
+        dict.set_item("front_x", table(py, &x, d)?)?;
+        dict.set_item("front_objectives", table(py, &f, m)?)?;
+        dict.set_item("front_constraints", table(py, &g, c)?)?;
+        dict.set_item("n_evaluations", result.optimization.n_evaluations)?;
+        dict.set_item("n_failed", result.optimization.n_failed)?;
+        Ok(dict)
+    }
+
     /// The physical evaluation (`Prr3Study::evaluate`) of every design of `population`: a
     /// dict of `(n,)` arrays `moving_mass` (kg, `m_t`, eq. 2.45-2.46), `workspace_radius`
     /// (m, `R_w`), `poses_evaluated`, the masks `has_mass`, `has_workspace` (the value is

@@ -137,6 +137,9 @@ class Prr3Study:
         """Physical values: ``moving_mass`` (kg), ``workspace_radius`` (m), ``home``, masks."""
     def assess(self, population: ArrayLike) -> Dict[str, object]:
         """``objectives (n, m)``, ``constraints (n, k)``, ``assessed``, ``feasible``."""
+    def run_nsga2(self, pop_size: int, generations: int, seed: int) -> Dict[str, object]:
+        """pkm-moo's NSGA-II: ``front_x``, ``front_objectives`` (physical), ``front_constraints``,
+        ``n_evaluations``, ``n_failed``."""
 
 class OrthoglidePlacement:
     """The Orthoglide 3-axis placement of a rectangle (sec. 4.3.2)."""
