@@ -86,11 +86,7 @@ impl Prr3Study {
         &self,
         py: Python<'py>,
     ) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
-        let vars = self.synthesis.family().variables();
-        (
-            output::vec1(py, vars.iter().map(|v| v.lower).collect()),
-            output::vec1(py, vars.iter().map(|v| v.upper).collect()),
-        )
+        output::bounds(py, &self.synthesis.family().variables())
     }
 
     /// The objectives as `(name, unit, sense)` with sense `"minimize"` or `"maximize"`.

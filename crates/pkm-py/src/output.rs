@@ -28,3 +28,14 @@ pub fn shaped<'py>(
 pub fn flatten<const W: usize>(rows: &[Option<[f64; W]>]) -> Vec<f64> {
     rows.iter().flat_map(|r| r.unwrap_or([0.0; W])).collect()
 }
+
+/// The lower and upper bounds of `variables` as two 1-D arrays.
+pub fn bounds<'py>(
+    py: Python<'py>,
+    variables: &[pkm::moo::Variable],
+) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
+    (
+        vec1(py, variables.iter().map(|v| v.lower).collect()),
+        vec1(py, variables.iter().map(|v| v.upper).collect()),
+    )
+}

@@ -52,11 +52,7 @@ impl OrthoglidePlacement {
         &self,
         py: Python<'py>,
     ) -> (Bound<'py, PyArray1<f64>>, Bound<'py, PyArray1<f64>>) {
-        let vars = self.problem.variables().decision_variables();
-        (
-            output::vec1(py, vars.iter().map(|v| v.lower).collect()),
-            output::vec1(py, vars.iter().map(|v| v.upper).collect()),
-        )
+        output::bounds(py, &self.problem.variables().decision_variables())
     }
 
     /// Number of constraints of (4.20): 4 per actuator.
