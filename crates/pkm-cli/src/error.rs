@@ -97,6 +97,16 @@ pub enum CliError {
     /// The report could not be written (e.g. the output folder is not empty).
     #[error(transparent)]
     Report(#[from] pkm_report::ReportError),
+    /// Lines of a `pkm evaluate` input are not valid requests (their output lines say why).
+    #[error("{}: {count} of {total} lines are not valid requests (see their output lines)", file.display())]
+    Malformed {
+        /// The input.
+        file: PathBuf,
+        /// Lines that are not valid requests.
+        count: usize,
+        /// Lines read (of this shard).
+        total: usize,
+    },
     /// The JSON summary could not be written.
     #[error("JSON summary: {0}")]
     Json(#[from] serde_json::Error),

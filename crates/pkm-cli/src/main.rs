@@ -10,6 +10,7 @@ mod analyze;
 mod config;
 mod design;
 mod error;
+mod evaluate;
 mod motors;
 mod place;
 mod progress;
@@ -72,6 +73,10 @@ enum Command {
     /// Workspace, conditioning, joint ranges and assembly modes of any mechanism, from its
     /// description file (TOML, see `examples/mechanisms/`).
     Analyze(AnalyzeArgs),
+    /// Evaluate 3-PRR designs and Orthoglide placements given as JSON lines (one request
+    /// per line, on standard input or `--input`), one JSON line out per request: for job
+    /// arrays and distributed engines (see `docs/guide/distributed.md`).
+    Evaluate(evaluate::EvaluateArgs),
 }
 
 #[derive(Debug, clap::Args)]
@@ -101,6 +106,7 @@ impl Command {
             | Command::Motors(a)
             | Command::Trajectory(a) => a.out(),
             Command::Analyze(a) => a.file.out(),
+            Command::Evaluate(_) => PathBuf::new(),
         }
     }
 }
@@ -150,6 +156,10 @@ fn execute(cli: &Cli) -> Result<()> {
                 message: e.to_string(),
             })?;
     }
+    // JSON lines on standard output, no report
+    if let Command::Evaluate(a) = &cli.command {
+        return evaluate::run(a, settings);
+    }
     // the output folder is checked before the computation, which may take minutes
     let out = cli.command.out();
     for stale in Report::check_destination(&out)? {
@@ -172,6 +182,7 @@ fn execute(cli: &Cli) -> Result<()> {
         Command::Motors(a) => ("motors", motors::run(&a.file)?),
         Command::Trajectory(a) => ("trajectory", trajectory::run(&a.file)?),
         Command::Analyze(a) => ("analyze", analyze::run(&a.file.file, &a.settings)?),
+        Command::Evaluate(_) => return Ok(()),
     };
     report.write_atomically(&out, "report.md")?;
     if cli.json {

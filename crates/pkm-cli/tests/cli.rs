@@ -675,3 +675,115 @@ fn sizes_beyond_the_resource_limits_are_refused_before_the_computation() {
     let help = String::from_utf8_lossy(&pkm(&["--help"]).stdout).into_owned();
     assert!(help.contains("--limits <FACTOR>"), "{help}");
 }
+
+/// `pkm evaluate ARGS` with `input` on standard input: (status, output lines as JSON, stderr).
+fn evaluate(args: &[&str], input: &str) -> (bool, Vec<serde_json::Value>, String) {
+    use std::io::Write;
+    let mut child = Command::new(env!("CARGO_BIN_EXE_pkm"))
+        .arg("evaluate")
+        .args(args)
+        .current_dir(root())
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(input.as_bytes())
+        .unwrap();
+    let out = child.wait_with_output().unwrap();
+    let lines = String::from_utf8(out.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    (
+        out.status.success(),
+        lines,
+        String::from_utf8(out.stderr).unwrap(),
+    )
+}
+
+const REQUESTS: &str = r#"{"kind": "prr3_design", "x": [1.412, 0.319, 0.620, 0.026, 0.023], "id": "design I"}
+{"kind": "orthoglide_placement", "x": [0.0, 0.0, 0.0, 0.3], "id": 7}
+
+{"kind": "orthoglide_placement", "x": [0.5, 0.5, 0.5, 0.0]}
+{"kind": "prr3_design", "x": [2.0, 0.2, 0.3, 0.01, 0.01]}
+"#;
+
+#[test]
+fn evaluate_answers_each_json_line_as_the_library_does() {
+    use pkm::design::{Prr3Study, Prr3StudyParams, Synthesis};
+    use pkm::pathplace::Placement;
+    use pkm::pathplace::orthoglide::{FEED_RATE, orthoglide_3axis_rectangle};
+    let (ok, lines, stderr) = evaluate(&[], REQUESTS);
+    assert!(ok, "{stderr}");
+    assert_eq!(lines.len(), 4, "the blank line is skipped");
+    let study = Synthesis::new(Prr3Study::new(Prr3StudyParams::default()).unwrap());
+    let design_i = study.assess(&[1.412, 0.319, 0.620, 0.026, 0.023]);
+    assert_eq!(lines[0]["id"], "design I");
+    assert_eq!(lines[0]["line"], 1);
+    assert_eq!(
+        lines[0]["objectives"],
+        serde_json::json!(design_i.objectives)
+    );
+    assert_eq!(
+        lines[0]["constraints"],
+        serde_json::json!(design_i.constraints)
+    );
+    assert_eq!(lines[0]["feasible"], true);
+    // Table 2.4, design I: m_t = 44.5 kg
+    assert!((lines[0]["objectives"][0].as_f64().unwrap() - 44.5).abs() < 0.5);
+    let problem = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE).unwrap();
+    let placed = problem.evaluate_free(&[0.0, 0.0, 0.0, 0.3]).unwrap();
+    assert_eq!(lines[1]["id"], 7);
+    assert_eq!(
+        lines[1]["objectives"],
+        serde_json::json!(placed.objectives(problem.regeneration()))
+    );
+    assert_eq!(lines[1]["ok"], true);
+    let unreachable = problem.evaluate_free(&[0.5, 0.5, 0.5, 0.0]).unwrap_err();
+    assert_eq!(lines[2]["line"], 4);
+    assert_eq!(lines[2]["ok"], false);
+    assert_eq!(lines[2]["error"], unreachable.to_string());
+    assert_eq!(lines[3]["feasible"], false);
+    assert!(
+        lines[3]["infeasibility"]
+            .as_str()
+            .unwrap()
+            .contains("assembly condition")
+    );
+}
+
+#[test]
+fn evaluate_shards_partition_the_input() {
+    let (_, all, _) = evaluate(&[], REQUESTS);
+    let (ok0, shard0, _) = evaluate(&["--shard", "0/2"], REQUESTS);
+    let (ok1, shard1, _) = evaluate(&["--shard", "1/2"], REQUESTS);
+    assert!(ok0 && ok1);
+    let mut merged: Vec<_> = shard0.into_iter().chain(shard1).collect();
+    merged.sort_by_key(|v| v["line"].as_u64());
+    assert_eq!(merged, all);
+    let (ok, _, stderr) = evaluate(&["--shard", "2/2"], REQUESTS);
+    assert!(!ok && stderr.contains("0 <= K < N"), "{stderr}");
+}
+
+#[test]
+fn evaluate_reports_malformed_lines_and_fails_after_writing_all() {
+    let input = "{\"kind\": \"prr3_design\", \"x\": [1.0, 0.3, 0.6, 0.02, 0.02]}\nnot json\n{\"kind\": \"rocket\", \"x\": []}\n";
+    let (ok, lines, stderr) = evaluate(&[], input);
+    assert!(!ok);
+    assert_eq!(lines.len(), 3);
+    assert!(lines[0]["objectives"].is_array());
+    assert!(lines[1]["error"].as_str().unwrap().starts_with("line 2:"));
+    assert!(lines[2]["error"].as_str().unwrap().contains("rocket"));
+    assert!(
+        stderr.contains("2 of 3 lines are not valid requests"),
+        "{stderr}"
+    );
+    let (ok, _, stderr) = evaluate(&["--input", "no/such/file.jsonl"], "");
+    assert!(!ok && stderr.contains("no/such/file.jsonl"), "{stderr}");
+}
