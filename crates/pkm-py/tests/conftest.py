@@ -16,13 +16,18 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[3]
 
 
-@pytest.fixture(scope="session")
-def reference():
+def load_reference():
+    """The reference values: ``PKM_REFERENCE_VALUES``, else the committed copy."""
     path = os.environ.get("PKM_REFERENCE_VALUES") or pathlib.Path(__file__).with_name(
         "reference_values.json"
     )
     with open(path) as f:
         return json.load(f)
+
+
+@pytest.fixture(scope="session")
+def reference():
+    return load_reference()
 
 
 @pytest.fixture(scope="session")

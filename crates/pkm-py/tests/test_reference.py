@@ -6,9 +6,7 @@ import numpy as np
 import pytest
 
 import pkm
-from conftest import ROOT
-
-TOL = dict(rtol=1e-12, atol=1e-12)
+from conftest import ROOT, load_reference
 
 
 def mechanism(entry):
@@ -26,15 +24,7 @@ def close(actual, expected, scale=1.0):
 
 
 def mechanism_entries():
-    import json
-    import os
-    import pathlib
-
-    path = os.environ.get("PKM_REFERENCE_VALUES") or pathlib.Path(__file__).with_name(
-        "reference_values.json"
-    )
-    with open(path) as f:
-        data = json.load(f)
+    data = load_reference()
     return [pytest.param(i, id=f'{e["name"]}-mode{e["mode"]}') for i, e in enumerate(data["mechanisms"])]
 
 
