@@ -416,7 +416,7 @@ fn first_frequency_agrees_with_an_independent_eigen_computation() {
         let f1 = s.first_frequency(&models, &d, &x, &q).unwrap();
         let lambda = (2.0 * std::f64::consts::PI * f1).powi(2);
         let k6 = models.stiffness.stiffness(&x, &q).unwrap();
-        let idx = [0, 1, 5];
+        let idx = pkm_stiffness::Prr3Stiffness::IN_PLANE;
         let k = pkm_kinematics::na::Matrix3::from_fn(|r, c| k6[(idx[r], idx[c])]);
         let zero = Vector3::zeros();
         let state = pkm_dynamics::MotionState::new(x, zero, zero, q, zero, zero).unwrap();

@@ -7,6 +7,7 @@ use pkm_fuzz::strategies::{around, float, near, positive, vec3};
 use pkm_fuzz::{check, config};
 use pkm_kinematics::na::{Matrix3, Matrix6, Vector3, Vector6};
 use pkm_kinematics::{Prr3, WorkingMode};
+use pkm_stiffness::six_vector::LINEAR;
 use pkm_stiffness::{
     AccuracyRequirements, Beam, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
     SectionShape, deflection, natural_frequencies, planar_stiffness, stiffness_range,
@@ -100,7 +101,8 @@ proptest! {
             Ok::<_, pkm_stiffness::StiffnessError>(r.constraints(&planar_stiffness(&k)?))
         })?;
         let m = Matrix3::from_diagonal(&Vector3::from(masses));
-        let k3 = k.fixed_view::<3, 3>(0, 0).into_owned();
+        // the translational block, against three masses
+        let k3 = k.fixed_view::<3, 3>(LINEAR, LINEAR).into_owned();
         check("natural_frequencies", &(k3, masses), move || natural_frequencies(&k3, &m))?;
     }
 }

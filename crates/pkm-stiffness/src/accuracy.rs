@@ -1,7 +1,8 @@
 //! Accuracy: deflections under a wrench and stiffness indices (eq. 2.4, 2.52-2.54).
 //!
 //! All functions take a 6x6 Cartesian stiffness matrix `K` ordered
-//! `(x, y, z, rot_x, rot_y, rot_z)` (N/m, N/rad, N m/rad) and work on its compliance
+//! `(rot_x, rot_y, rot_z, x, y, z)` ([`crate::six_vector`]; N m/rad, N/rad, N/m) and work on
+//! its compliance
 //! `C = K^-1`: a force alone (no torque) deflects the platform by `C_tt f`, a torque alone
 //! rotates it by `C_rr tau`, the platform being free to move in every other direction.
 //! They are allocation-free, so an optimizer can call them at every grid point.
@@ -9,6 +10,7 @@
 use nalgebra::{DMatrix, Matrix3, Matrix6, Vector6};
 
 use crate::error::{Result, StiffnessError, ensure_finite, ensure_finite_result};
+use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::smallest_relative_eigenvalue;
 
 /// `C = K^-1` by Cholesky factorization.
@@ -22,8 +24,8 @@ fn compliance(k: &Matrix6<f64>) -> Result<Matrix6<f64>> {
         })
 }
 
-/// Eq. (2.4) solved for the deflection: `delta_X = K^-1 F` (m, rad) under the wrench
-/// `F = (force; moment)` (N, N m) at the reference point.
+/// Eq. (2.4) solved for the deflection: `delta_X = K^-1 F = (delta_theta; delta_p)` (rad; m)
+/// under the wrench `F = (moment; force)` (N m; N) at the reference point.
 ///
 /// # Errors
 /// [`StiffnessError::NotPositiveDefinite`] if `K` is singular (a singular posture);
@@ -53,7 +55,7 @@ pub struct PlanarStiffness {
 ///
 /// Only five entries of `C = K^-1` are needed: with `K = L L^T` (Cholesky),
 /// `C_ij = (L^-1 e_i) . (L^-1 e_j)`, so four forward substitutions (columns x, y, z and
-/// rot_z of `L^-1`) replace the full inverse, on fixed-size arrays (this runs at every pose
+/// rot_z of `L^-1`, in the order of [`crate::six_vector`]) replace the full inverse, on fixed-size arrays (this runs at every pose
 /// of a regular-workspace search).
 ///
 /// # Errors
@@ -64,12 +66,13 @@ pub fn planar_stiffness(k: &Matrix6<f64>) -> Result<PlanarStiffness> {
         what: "Cartesian stiffness",
         smallest: smallest_relative_eigenvalue(&DMatrix::from_column_slice(6, 6, k.as_slice())),
     })?;
-    let [y0, y1, y2, y5] = [0, 1, 2, 5].map(|j| inverse_column(&l, j));
+    let [x, y, z, rot_z] =
+        [LINEAR, LINEAR + 1, LINEAR + 2, ANGULAR + 2].map(|j| inverse_column(&l, j));
     let dot = |a: &[f64; 6], b: &[f64; 6]| a.iter().zip(b).map(|(u, v)| u * v).sum::<f64>();
     let indices = PlanarStiffness::from_compliances(
-        [dot(&y0, &y0), dot(&y0, &y1), dot(&y1, &y1)],
-        dot(&y2, &y2),
-        dot(&y5, &y5),
+        [dot(&x, &x), dot(&x, &y), dot(&y, &y)],
+        dot(&z, &z),
+        dot(&rot_z, &rot_z),
     );
     // a positive definite K of extreme scale can still overflow its compliances
     ensure_finite_result(
@@ -163,11 +166,11 @@ pub fn stiffness_range(k: &Matrix6<f64>) -> Result<StiffnessRange> {
         }
     };
     let (translational_min, translational_max) = extremes(
-        c.fixed_view::<3, 3>(0, 0).into_owned(),
+        c.fixed_view::<3, 3>(LINEAR, LINEAR).into_owned(),
         "translational compliance of the Cartesian stiffness",
     )?;
     let (rotational_min, rotational_max) = extremes(
-        c.fixed_view::<3, 3>(3, 3).into_owned(),
+        c.fixed_view::<3, 3>(ANGULAR, ANGULAR).into_owned(),
         "rotational compliance of the Cartesian stiffness",
     )?;
     Ok(StiffnessRange {

@@ -5,12 +5,23 @@ use nalgebra::{Matrix6, SMatrix};
 use crate::error::Result;
 use crate::material::Material;
 use crate::section::CrossSection;
+use crate::six_vector::{ANGULAR, LINEAR};
+
+/// Local degrees of freedom of a node, in the order of [`crate::six_vector`]: rotations
+/// `theta_x, theta_y, theta_z` (rad), then displacements `u, v, w` (m).
+const TX: usize = ANGULAR;
+const TY: usize = ANGULAR + 1;
+const TZ: usize = ANGULAR + 2;
+const U: usize = LINEAR;
+const V: usize = LINEAR + 1;
+const W: usize = LINEAR + 2;
 
 /// A straight, prismatic Euler-Bernoulli beam (no shear deformation).
 ///
 /// Local frame: `x` along the beam from its root to its tip, `y` and `z` the principal axes of
-/// its [`CrossSection`]. 6-vectors are ordered `(translation; rotation)` for displacements and
-/// `(force; moment)` for wrenches, both expressed in the local frame at the tip.
+/// its [`CrossSection`]. 6-vectors are ordered angular first ([`crate::six_vector`]):
+/// `(rotation; translation)` for displacements and `(moment; force)` for wrenches, both
+/// expressed in the local frame at the tip.
 ///
 /// # Example
 /// ```
@@ -97,7 +108,8 @@ impl Beam {
     }
 
     /// Eq. (2.35): compliance of the cantilever, clamped at its root, at its tip: the tip
-    /// displacement `(m, rad)` caused by a unit tip wrench `(N, N m)`, in the local frame.
+    /// displacement `(rad; m)` caused by a unit tip wrench `(N m; N)`, in the local frame,
+    /// rows and columns `(theta_x, theta_y, theta_z, u, v, w)`.
     ///
     /// With erratum 9, `I_x` is the torsion constant `J` of the section.
     #[must_use]
@@ -105,44 +117,44 @@ impl Beam {
         let l = self.length;
         let [ea, gj, eiy, eiz] = self.rigidities();
         let mut c = Matrix6::zeros();
-        c[(0, 0)] = l / ea;
-        c[(1, 1)] = l.powi(3) / (3.0 * eiz);
-        c[(1, 5)] = l * l / (2.0 * eiz);
-        c[(5, 1)] = c[(1, 5)];
-        c[(5, 5)] = l / eiz;
-        c[(2, 2)] = l.powi(3) / (3.0 * eiy);
-        c[(2, 4)] = -l * l / (2.0 * eiy);
-        c[(4, 2)] = c[(2, 4)];
-        c[(4, 4)] = l / eiy;
-        c[(3, 3)] = l / gj;
+        c[(U, U)] = l / ea;
+        c[(V, V)] = l.powi(3) / (3.0 * eiz);
+        c[(V, TZ)] = l * l / (2.0 * eiz);
+        c[(TZ, V)] = c[(V, TZ)];
+        c[(TZ, TZ)] = l / eiz;
+        c[(W, W)] = l.powi(3) / (3.0 * eiy);
+        c[(W, TY)] = -l * l / (2.0 * eiy);
+        c[(TY, W)] = c[(W, TY)];
+        c[(TY, TY)] = l / eiy;
+        c[(TX, TX)] = l / gj;
         c
     }
 
     /// Inverse of [`Beam::compliance`], in closed form: the tip stiffness of the cantilever
-    /// (N/m, N, N m/rad), in the local frame.
+    /// (N m/rad, N, N/m), in the local frame, ordered as [`Beam::compliance`].
     #[must_use]
     pub fn stiffness(&self) -> Matrix6<f64> {
         let l = self.length;
         let [ea, gj, eiy, eiz] = self.rigidities();
         let mut k = Matrix6::zeros();
-        k[(0, 0)] = ea / l;
-        k[(1, 1)] = 12.0 * eiz / l.powi(3);
-        k[(1, 5)] = -6.0 * eiz / (l * l);
-        k[(5, 1)] = k[(1, 5)];
-        k[(5, 5)] = 4.0 * eiz / l;
-        k[(2, 2)] = 12.0 * eiy / l.powi(3);
-        k[(2, 4)] = 6.0 * eiy / (l * l);
-        k[(4, 2)] = k[(2, 4)];
-        k[(4, 4)] = 4.0 * eiy / l;
-        k[(3, 3)] = gj / l;
+        k[(U, U)] = ea / l;
+        k[(V, V)] = 12.0 * eiz / l.powi(3);
+        k[(V, TZ)] = -6.0 * eiz / (l * l);
+        k[(TZ, V)] = k[(V, TZ)];
+        k[(TZ, TZ)] = 4.0 * eiz / l;
+        k[(W, W)] = 12.0 * eiy / l.powi(3);
+        k[(W, TY)] = 6.0 * eiy / (l * l);
+        k[(TY, W)] = k[(W, TY)];
+        k[(TY, TY)] = 4.0 * eiy / l;
+        k[(TX, TX)] = gj / l;
         k
     }
 
     /// The 12x12 stiffness matrix of the 3-D Euler-Bernoulli frame element (Przemieniecki,
     /// *Theory of matrix structural analysis*, 1968, eq. 5.116), in the local frame.
     ///
-    /// Degrees of freedom: `(u, v, w, theta_x, theta_y, theta_z)` of the root node, then of
-    /// the tip node. This is written from the textbook, not derived from (2.35), so that the
+    /// Degrees of freedom: `(theta_x, theta_y, theta_z, u, v, w)` of the root node (rows and
+    /// columns 0-5, angular first as in [`crate::six_vector`]), then of the tip node (6-11). This is written from the textbook, not derived from (2.35), so that the
     /// matrix structural analysis is an independent check of the virtual joint method.
     #[must_use]
     pub fn element_stiffness(&self) -> SMatrix<f64, 12, 12> {
@@ -153,11 +165,13 @@ impl Beam {
             k[(i, j)] = v;
             k[(j, i)] = v;
         };
+        // the tip node's dofs follow the root's
+        const TIP: usize = 6;
         // axial and torsion
-        for (dof, s) in [(0, ea / l), (3, gj / l)] {
+        for (dof, s) in [(U, ea / l), (TX, gj / l)] {
             set(dof, dof, s);
-            set(dof + 6, dof + 6, s);
-            set(dof, dof + 6, -s);
+            set(dof + TIP, dof + TIP, s);
+            set(dof, dof + TIP, -s);
         }
         // bending in x-y (v, theta_z), rigidity E I_z
         let (a, b, c, d) = (
@@ -166,16 +180,16 @@ impl Beam {
             4.0 * eiz / l,
             2.0 * eiz / l,
         );
-        set(1, 1, a);
-        set(7, 7, a);
-        set(1, 7, -a);
-        set(1, 5, b);
-        set(1, 11, b);
-        set(5, 7, -b);
-        set(7, 11, -b);
-        set(5, 5, c);
-        set(11, 11, c);
-        set(5, 11, d);
+        set(V, V, a);
+        set(V + TIP, V + TIP, a);
+        set(V, V + TIP, -a);
+        set(V, TZ, b);
+        set(V, TZ + TIP, b);
+        set(TZ, V + TIP, -b);
+        set(V + TIP, TZ + TIP, -b);
+        set(TZ, TZ, c);
+        set(TZ + TIP, TZ + TIP, c);
+        set(TZ, TZ + TIP, d);
         // bending in x-z (w, theta_y), rigidity E I_y
         let (a, b, c, d) = (
             12.0 * eiy / l.powi(3),
@@ -183,16 +197,16 @@ impl Beam {
             4.0 * eiy / l,
             2.0 * eiy / l,
         );
-        set(2, 2, a);
-        set(8, 8, a);
-        set(2, 8, -a);
-        set(2, 4, -b);
-        set(2, 10, -b);
-        set(4, 8, b);
-        set(8, 10, b);
-        set(4, 4, c);
-        set(10, 10, c);
-        set(4, 10, d);
+        set(W, W, a);
+        set(W + TIP, W + TIP, a);
+        set(W, W + TIP, -a);
+        set(W, TY, -b);
+        set(W, TY + TIP, -b);
+        set(TY, W + TIP, b);
+        set(W + TIP, TY + TIP, b);
+        set(TY, TY, c);
+        set(TY + TIP, TY + TIP, c);
+        set(TY, TY + TIP, d);
         k
     }
 }

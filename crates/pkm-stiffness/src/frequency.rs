@@ -70,7 +70,8 @@ fn symmetric<R: Dim, C: Dim, S: Storage<f64, R, C>>(
 
 /// Solves (2.9) `|K - omega^2 M| = 0` for a symmetric positive semi-definite stiffness `K`
 /// and a symmetric positive definite mass matrix `M` of the same size (any consistent units,
-/// e.g. N/m and kg, or the 6x6 Cartesian `K` and the platform's spatial inertia).
+/// e.g. N/m and kg, or the 6x6 Cartesian `K` and the platform's spatial inertia, both
+/// ordered angular first as in [`crate::six_vector`]).
 ///
 /// Method: `M = L L^T` (Cholesky), then the symmetric eigenproblem of `L^-1 K L^-T`
 /// (nalgebra's symmetric QR algorithm), mode shapes `phi = L^-T y`.

@@ -15,6 +15,7 @@ pub mod msa;
 pub mod orthoglide;
 pub mod prr3;
 pub mod section;
+pub mod six_vector;
 pub mod vjm;
 
 pub use nalgebra as na;
@@ -39,7 +40,8 @@ use pkm_kinematics::Vector;
 pub trait StiffnessModel<const N: usize> {
     /// The 6x6 Cartesian stiffness matrix `K` (eq. 2.4, 2.37) at the assembled configuration
     /// `(x, q)` of a mechanism with `N` operational and joint coordinates: base axes, at the
-    /// platform reference point, ordered `(x, y, z, rot_x, rot_y, rot_z)`.
+    /// platform reference point, ordered `(rot_x, rot_y, rot_z, x, y, z)` (angular first, see
+    /// [`six_vector`]): units N m/rad, N/rad (couplings), N/m.
     ///
     /// # Errors
     /// A model-specific [`StiffnessError`] (non-finite input, unassembled configuration, ...).

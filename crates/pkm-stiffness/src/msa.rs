@@ -8,7 +8,8 @@
 //! hot path.
 //!
 //! # Degrees of freedom
-//! Each node's 6 displacements `(translation; rotation)` in base axes are linear combinations
+//! Each node's 6 displacements `(rotation; translation)` (rad; m, angular first as in
+//! [`crate::six_vector`]) in base axes are linear combinations
 //! of the structure's unknowns: a free node has 6 unknowns of its own, a ground node none, and
 //! a joint node shares its parent's displacements plus one unknown along (prismatic) or about
 //! (revolute) the joint axis.
@@ -20,6 +21,7 @@ use crate::beam::Beam;
 use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::section::CrossSection;
+use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::{JointAxis, JointKind, smallest_relative_eigenvalue};
 
 /// Index of a node of a [`FrameStructure`].
@@ -149,8 +151,8 @@ impl FrameStructure {
         let unknown = self.unknowns;
         self.unknowns += 1;
         let offset = match joint.kind {
-            JointKind::Prismatic => 0,
-            JointKind::Revolute => 3,
+            JointKind::Prismatic => LINEAR,
+            JointKind::Revolute => ANGULAR,
         };
         let mut dofs = parent.dofs;
         for (k, dof) in dofs.iter_mut().skip(offset).take(3).enumerate() {
@@ -182,7 +184,8 @@ impl FrameStructure {
     /// let c = frame.condensed_stiffness(end)?.try_inverse().unwrap();
     /// let ei = steel.youngs_modulus() * section.i_z();
     /// let expected = (l.powi(3) / 3.0 + l * l * a + l * a * a) / ei;
-    /// assert!((c[(1, 1)] / expected - 1.0).abs() < 1e-9);
+    /// let y = pkm_stiffness::six_vector::LINEAR + 1;
+    /// assert!((c[(y, y)] / expected - 1.0).abs() < 1e-9);
     /// # Ok::<(), pkm_stiffness::StiffnessError>(())
     /// ```
     ///
@@ -197,9 +200,13 @@ impl FrameStructure {
         // (theta x r)_k = sum_j theta_j (e_j x r)_k
         for j in 0..3 {
             let lever = Vector3::ith(j, 1.0).cross(&r);
-            for (k, dof) in dofs.iter_mut().take(3).enumerate() {
+            for (k, dof) in dofs.iter_mut().skip(LINEAR).take(3).enumerate() {
                 if lever[k] != 0.0 {
-                    dof.extend(parent.dofs[3 + j].iter().map(|&(u, c)| (u, c * lever[k])));
+                    dof.extend(
+                        parent.dofs[ANGULAR + j]
+                            .iter()
+                            .map(|&(u, c)| (u, c * lever[k])),
+                    );
                 }
             }
         }
@@ -269,7 +276,8 @@ impl FrameStructure {
         k
     }
 
-    /// The 6x6 Cartesian stiffness at `node` (base axes), every other unknown condensed out:
+    /// The 6x6 Cartesian stiffness at `node` (base axes, rows and columns
+    /// `(rot_x, rot_y, rot_z, x, y, z)`), every other unknown condensed out:
     /// `K_C = K_mm - K_ms K_ss^-1 K_sm`.
     ///
     /// # Errors

@@ -62,8 +62,8 @@
 //! force `f` (N).
 //!
 //! # Units and parameters
-//! SI: m, N, Pa; `K` ordered `(x, y, z, rot_x, rot_y, rot_z)` in base axes at `P` (N/m, N/rad,
-//! N m/rad). The thesis gives the geometry (Table 4.3) and the masses of the leg members, but
+//! SI: m, N, Pa; `K` ordered `(rot_x, rot_y, rot_z, x, y, z)` ([`crate::six_vector`]) in base
+//! axes at `P` (N m/rad, N/rad, N/m). The thesis gives the geometry (Table 4.3) and the masses of the leg members, but
 //! no section, material or actuator stiffness: every such value is a parameter of
 //! [`OrthoglideStiffnessSpec`], and [`OrthoglideStiffnessSpec::assumed_3axis`] documents the
 //! **ASSUMED** defaults.
@@ -104,6 +104,7 @@ use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::prr3::{ActuatorStiffness, carried_out_of_plane, out_of_plane_block, spd_inverse_3};
 use crate::section::CrossSection;
+use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::{JointAxis, smallest_relative_eigenvalue};
 
 /// Table 4.3: mass of the foot `M_1` (kg).
@@ -265,7 +266,7 @@ pub struct TranslationalStiffness {
 
 impl TranslationalStiffness {
     /// The translational stiffness of a 6x6 Cartesian stiffness `K` ordered
-    /// `(x, y, z, rot_x, rot_y, rot_z)` (N/m, N/rad, N m/rad).
+    /// `(rot_x, rot_y, rot_z, x, y, z)` ([`crate::six_vector`]; N m/rad, N/rad, N/m).
     ///
     /// # Errors
     /// [`StiffnessError::NonFinite`] for a non-finite `K`;
@@ -275,9 +276,9 @@ impl TranslationalStiffness {
     /// positive eigenvalue).
     pub fn from_cartesian(k: &Matrix6<f64>) -> Result<Self> {
         ensure_finite("stiffness matrix", k.as_slice())?;
-        let k_tt: Matrix3<f64> = k.fixed_view::<3, 3>(0, 0).into_owned();
-        let k_tr: Matrix3<f64> = k.fixed_view::<3, 3>(0, 3).into_owned();
-        let k_rr: Matrix3<f64> = k.fixed_view::<3, 3>(3, 3).into_owned();
+        let k_tt: Matrix3<f64> = k.fixed_view::<3, 3>(LINEAR, LINEAR).into_owned();
+        let k_tr: Matrix3<f64> = k.fixed_view::<3, 3>(LINEAR, ANGULAR).into_owned();
+        let k_rr: Matrix3<f64> = k.fixed_view::<3, 3>(ANGULAR, ANGULAR).into_owned();
         let c_rr =
             spd_inverse_3(&k_rr).ok_or_else(|| not_pd("rotational stiffness K_rr", &k_rr))?;
         let schur = k_tt - k_tr * c_rr * k_tr.transpose();
@@ -365,8 +366,8 @@ impl OrthoglideStiffness {
             let (s, c) = geometry.foot_angle.sin_cos();
             let r = Matrix3::new(0.0, 0.0, 1.0, s, -c, 0.0, c, s, 0.0);
             let mut t = Matrix6::zeros();
-            t.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-            t.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+            t.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&r);
+            t.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&r);
             t * beam.compliance() * t.transpose()
         } else {
             Matrix6::zeros()
@@ -433,8 +434,8 @@ impl OrthoglideStiffness {
     }
 
     /// The 6x6 Cartesian stiffness `K` (eq. 2.37) at the assembled configuration `(p, rho)`
-    /// (m, m): base axes, at `P`, ordered `(x, y, z, rot_x, rot_y, rot_z)`, in N/m, N/rad,
-    /// N m/rad. Closed form, allocation-free (see the module documentation).
+    /// (m, m): base axes, at `P`, ordered `(rot_x, rot_y, rot_z, x, y, z)`
+    /// ([`crate::six_vector`]), in N m/rad, N/rad, N/m. Closed form, allocation-free (see the module documentation).
     ///
     /// The link directions are the rows of the parallel Jacobian `A` of
     /// [`Mechanism::jacobians`] (`L u_i^T`), expressed in the leg frames of
@@ -452,7 +453,7 @@ impl OrthoglideStiffness {
         let links = self.spec.robot.jacobians(p, rho)?.a / self.spec.robot.link_length();
         let mut k = Matrix6::zeros();
         for i in 0..3 {
-            // leg axes (x, y, z) are the base axes (i+1, i+2, i)
+            // leg axes (x, y, z) are the base axes (i+1, i+2, i), in each 3-block
             let axis = |a: usize| 3 * (a / 3) + (i + 1 + a % 3) % 3;
             let u = Vector3::from_fn(|a, _| links[(i, axis(a))]);
             let local = self.leg_stiffness(&u)?;
@@ -508,8 +509,8 @@ impl OrthoglideStiffness {
             .ok_or_else(|| not_pd("parallelogram out-of-plane stiffness", &k_out))?;
 
         // N^T S N over the transmitted wrenches: force u on the line c_2 c_5, couples x and z
-        let foot_tt = c.foot.fixed_view::<3, 3>(0, 0);
-        let foot_tr = c.foot.fixed_view::<3, 3>(0, 3);
+        let foot_tt = c.foot.fixed_view::<3, 3>(LINEAR, LINEAR);
+        let foot_tr = c.foot.fixed_view::<3, 3>(LINEAR, ANGULAR);
         let couples = [0, 2];
         let out_arm = |j: usize| Vector3::new(0.0, u[j], w[j]);
         let mut m = Matrix3::zeros();
@@ -519,7 +520,7 @@ impl OrthoglideStiffness {
             m[(0, a + 1)] = coupling;
             m[(a + 1, 0)] = coupling;
             for (b, &jb) in couples.iter().enumerate() {
-                m[(a + 1, b + 1)] = c.foot[(3 + ja, 3 + jb)]
+                m[(a + 1, b + 1)] = c.foot[(ANGULAR + ja, ANGULAR + jb)]
                     + n[ja] * n[jb] * c_turn
                     + out_arm(ja).dot(&(c_out * out_arm(jb)));
             }
@@ -530,11 +531,11 @@ impl OrthoglideStiffness {
         // K_i = N (N^T S N)^-1 N^T, wrenches at P (P = c_5 + e z, c_2 = c_5 - L u)
         let e = g.platform_offset;
         let mut basis = SMatrix::<f64, 6, 3>::zeros();
-        basis.fixed_view_mut::<3, 1>(0, 0).copy_from(u);
-        basis[(3, 0)] = e * u.y;
-        basis[(4, 0)] = -e * u.x;
-        basis[(3, 1)] = 1.0;
-        basis[(5, 2)] = 1.0;
+        basis.fixed_view_mut::<3, 1>(LINEAR, 0).copy_from(u);
+        basis[(ANGULAR, 0)] = e * u.y;
+        basis[(ANGULAR + 1, 0)] = -e * u.x;
+        basis[(ANGULAR, 1)] = 1.0;
+        basis[(ANGULAR + 2, 2)] = 1.0;
         let k = basis * k_reduced * basis.transpose();
         Ok(0.5 * (k + k.transpose()))
     }

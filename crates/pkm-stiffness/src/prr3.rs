@@ -10,6 +10,7 @@ use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::section::CrossSection;
+use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::{JointAxis, Leg, LegElement, VjmModel, smallest_relative_eigenvalue};
 
 /// Stiffness of the actuated prismatic joints, `K_act` of eq. (2.34).
@@ -66,14 +67,10 @@ struct Constants {
     link_out_of_plane: Matrix3<f64>,
 }
 
-/// Rows/columns of the in-plane `(x, y, rot_z)` and out-of-plane `(z, rot_x, rot_y)` blocks of
-/// a 6-D twist or wrench.
-const IN_PLANE: [usize; 3] = [0, 1, 5];
-const OUT_OF_PLANE: [usize; 3] = [2, 3, 4];
-
 /// The out-of-plane block `(z, rot_x, rot_y)` of a 6x6 matrix.
 pub(crate) fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
-    Matrix3::from_fn(|r, s| c[(OUT_OF_PLANE[r], OUT_OF_PLANE[s])])
+    let idx = Prr3Stiffness::OUT_OF_PLANE;
+    Matrix3::from_fn(|r, s| c[(idx[r], idx[s])])
 }
 
 /// The 3-PRR stiffness model of fig. 2.5: per leg, an actuator spring `K_act`, a passive
@@ -83,7 +80,7 @@ pub(crate) fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
 ///
 /// The mechanism is planar but its stiffness is 6-D (sec. 2.5.3.3 needs `F_z`): the legs are
 /// spatial beams. Three ways compute the same 6x6 matrix `K` (base axes, at the platform
-/// centre `P`, ordered `(x, y, z, rot_x, rot_y, rot_z)`):
+/// centre `P`, ordered `(rot_x, rot_y, rot_z, x, y, z)` as in [`crate::six_vector`]):
 ///
 /// * [`Prr3Stiffness::stiffness`]: the fast path (about 0.8 us measured, no allocation). All beams lie
 ///   in the plane with a principal axis along its normal, so `K` splits into an in-plane block
@@ -135,6 +132,13 @@ impl From<Prr3Stiffness> for Prr3StiffnessSpec {
 }
 
 impl Prr3Stiffness {
+    /// Rows/columns of the in-plane block `(x, y, rot_z)` of a 6-D twist, wrench or matrix
+    /// ([`crate::six_vector`] order): the block the planar mechanism's own motion lives in.
+    pub const IN_PLANE: [usize; 3] = [LINEAR, LINEAR + 1, ANGULAR + 2];
+
+    /// Rows/columns of the out-of-plane block `(z, rot_x, rot_y)`, in the same order.
+    pub const OUT_OF_PLANE: [usize; 3] = [LINEAR + 2, ANGULAR, ANGULAR + 1];
+
     /// A model from its parameters.
     ///
     /// # Errors
@@ -215,7 +219,8 @@ impl Prr3Stiffness {
 
     /// The Cartesian stiffness matrix `K` (2.37) at the assembled configuration `(x, q)`
     /// (`x = (x_p, y_p, phi)` in m, m, rad; `q = rho` in m): 6x6, base axes, at `P`, ordered
-    /// `(x, y, z, rot_x, rot_y, rot_z)`, units N/m, N/rad, N m/rad. Allocation-free.
+    /// `(rot_x, rot_y, rot_z, x, y, z)` ([`crate::six_vector`]), units N m/rad, N/rad, N/m.
+    /// Allocation-free.
     ///
     /// # Errors
     /// [`StiffnessError::NonFinite`] for non-finite inputs, [`StiffnessError::NotAssembled`] if
@@ -223,7 +228,7 @@ impl Prr3Stiffness {
     pub fn stiffness(&self, x: &Vector<3>, q: &Vector<3>) -> Result<Matrix6<f64>> {
         let (k_in, k_out) = self.blocks(x, q)?;
         let mut k = Matrix6::zeros();
-        for (blocks, idx) in [(&k_in, IN_PLANE), (&k_out, OUT_OF_PLANE)] {
+        for (blocks, idx) in [(&k_in, Self::IN_PLANE), (&k_out, Self::OUT_OF_PLANE)] {
             for r in 0..3 {
                 for s in 0..3 {
                     k[(idx[r], idx[s])] = 0.5 * (blocks[(r, s)] + blocks[(s, r)]);

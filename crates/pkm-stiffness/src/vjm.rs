@@ -7,8 +7,9 @@
 //! Cartesian stiffness (2.36); the legs are summed (2.37).
 //!
 //! # Conventions
-//! Twists and deflections are `(translation; rotation)`, wrenches `(force; moment)`, all in
-//! base-frame axes at the leg's end point (the platform reference point `P`).
+//! Angular first ([`crate::six_vector`]): twists and deflections are `(rotation; translation)`,
+//! wrenches `(moment; force)`, all in base-frame axes at the leg's end point (the platform
+//! reference point `P`); the Jacobians' rows follow the same order.
 //!
 //! # Solving (2.33)
 //! The second row of (2.33), `J_q^T f = 0`, says that the leg only transmits wrenches that do
@@ -28,6 +29,7 @@ use nalgebra::{
 };
 
 use crate::error::{Result, StiffnessError, ensure_finite};
+use crate::six_vector::{ANGULAR, LINEAR, from_parts};
 
 /// Relative tolerance under which a direction of a leg's passive motion is taken as absent.
 const RANK_TOLERANCE: f64 = 1e-10;
@@ -87,16 +89,14 @@ impl JointAxis {
         }
     }
 
-    /// The unit twist, at the point `end` in base axes, of the joint placed at `frame`.
+    /// The unit twist `(omega; v)`, at the point `end` in base axes, of the joint placed at
+    /// `frame`.
     #[must_use]
     pub fn screw(&self, frame: &Isometry3<f64>, end: &Vector3<f64>) -> Vector6<f64> {
         let u = frame.rotation * self.axis.into_inner();
         match self.kind {
-            JointKind::Revolute => {
-                let v = u.cross(&(end - frame.translation.vector));
-                Vector6::new(v.x, v.y, v.z, u.x, u.y, u.z)
-            }
-            JointKind::Prismatic => Vector6::new(u.x, u.y, u.z, 0.0, 0.0, 0.0),
+            JointKind::Revolute => from_parts(&u, &u.cross(&(end - frame.translation.vector))),
+            JointKind::Prismatic => from_parts(&Vector3::zeros(), &u),
         }
     }
 }
@@ -135,8 +135,8 @@ pub enum LegElement {
         stiffness: f64,
     },
     /// A 6-dof virtual spring (`V_s2`, `V_s3`) with its 6x6 compliance matrix: the
-    /// deflection `(m; rad)` of the following frame relative to the current one under a unit
-    /// wrench `(N; N m)` at the current frame's origin, both in the current frame's axes.
+    /// deflection `(rad; m)` of the following frame relative to the current one under a unit
+    /// wrench `(N m; N)` at the current frame's origin, both in the current frame's axes.
     /// Placed at the tip of a beam, [`crate::Beam::compliance`] (2.35) fits it exactly.
     Spring6 {
         /// Symmetric positive definite compliance (m/N, rad/(N m), ...).
@@ -148,11 +148,11 @@ pub enum LegElement {
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct LegJacobians {
-    /// `J_theta` (6 x n_theta): end-point twist per unit spring deflection.
+    /// `J_theta` (6 x n_theta): end-point twist `(omega; v)` per unit spring deflection.
     pub j_theta: Matrix6xX<f64>,
     /// `K_theta^-1` (n_theta x n_theta): block-diagonal spring compliance (2.34).
     pub k_theta_inv: DMatrix<f64>,
-    /// `J_q` (6 x n_q): end-point twist per unit passive joint motion.
+    /// `J_q` (6 x n_q): end-point twist `(omega; v)` per unit passive joint motion.
     pub j_q: Matrix6xX<f64>,
 }
 
@@ -385,16 +385,16 @@ fn constrained_wrench_basis(j_q: &Matrix6xX<f64>) -> DMatrix<f64> {
     n
 }
 
-/// Jacobian (6x6) of a 6-dof spring at `frame`: end-point twist per local deflection,
-/// `[[R, -[p_e - p]x R], [0, R]]`.
+/// Jacobian (6x6) of a 6-dof spring at `frame`: end-point twist `(omega; v)` per local
+/// deflection `(delta_theta; delta_p)`, `[[R, 0], [-[p_e - p]x R, R]]`.
 fn spring_jacobian(frame: &Isometry3<f64>, end: &Vector3<f64>) -> Matrix6<f64> {
     let r = frame.rotation.to_rotation_matrix().into_inner();
     let arm = end - frame.translation.vector;
     let mut j = Matrix6::zeros();
-    j.fixed_view_mut::<3, 3>(0, 0).copy_from(&r);
-    j.fixed_view_mut::<3, 3>(0, 3)
+    j.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&r);
+    j.fixed_view_mut::<3, 3>(LINEAR, ANGULAR)
         .copy_from(&(-arm.cross_matrix() * r));
-    j.fixed_view_mut::<3, 3>(3, 3).copy_from(&r);
+    j.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&r);
     j
 }
 
@@ -429,7 +429,8 @@ pub(crate) fn smallest_relative_eigenvalue(m: &DMatrix<f64>) -> f64 {
 /// let k = VjmModel::new(vec![left, right])?.cartesian_stiffness()?;
 /// // lateral stiffness of a clamped-clamped beam of span 1 m at mid-span: 2 x 12 E I / (0.5 m)^3
 /// let ei = 210e9 * std::f64::consts::PI * 0.01f64.powi(4) / 4.0;
-/// assert!((k[(1, 1)] / (24.0 * ei / 0.125) - 1.0).abs() < 1e-9);
+/// let y = pkm_stiffness::six_vector::LINEAR + 1;
+/// assert!((k[(y, y)] / (24.0 * ei / 0.125) - 1.0).abs() < 1e-9);
 /// # Ok::<(), pkm_stiffness::StiffnessError>(())
 /// ```
 #[derive(Clone, Debug, PartialEq)]

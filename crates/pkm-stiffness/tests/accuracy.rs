@@ -3,13 +3,15 @@
 use nalgebra::{Matrix6, Vector3, Vector6};
 use pkm_kinematics::ParameterError;
 use pkm_kinematics::{Prr3, WorkingMode};
+use pkm_stiffness::six_vector::{ANGULAR, LINEAR, from_parts};
 use pkm_stiffness::{
     AccuracyRequirements, Prr3Stiffness, StiffnessError, deflection, planar_stiffness,
     stiffness_range,
 };
 use proptest::prelude::*;
 
-/// A random symmetric positive definite 6x6 matrix with physical-looking scales.
+/// A random symmetric positive definite 6x6 matrix with physical-looking scales (rows
+/// `(rot_x, rot_y, rot_z, x, y, z)`).
 fn spd(seed: [f64; 21]) -> Matrix6<f64> {
     let mut l = Matrix6::zeros();
     let mut it = seed.iter();
@@ -18,7 +20,7 @@ fn spd(seed: [f64; 21]) -> Matrix6<f64> {
             l[(i, j)] = *it.next().unwrap() + if i == j { 2.0 } else { 0.0 };
         }
     }
-    let scale = Matrix6::from_diagonal(&Vector6::new(1e3, 1e3, 1e3, 10.0, 10.0, 10.0));
+    let scale = Matrix6::from_diagonal(&Vector6::new(10.0, 10.0, 10.0, 1e3, 1e3, 1e3));
     scale * l * l.transpose() * scale
 }
 
@@ -34,17 +36,17 @@ proptest! {
         let brute = (0..3600)
             .map(|s| {
                 let t = s as f64 * std::f64::consts::PI / 1800.0;
-                let d = deflection(&k, &Vector6::new(t.cos(), t.sin(), 0.0, 0.0, 0.0, 0.0)).unwrap();
-                1.0 / d.xy().norm()
+                let d = deflection(&k, &from_parts(&Vector3::zeros(), &Vector3::new(t.cos(), t.sin(), 0.0))).unwrap();
+                1.0 / d.fixed_rows::<2>(LINEAR).norm()
             })
             .fold(f64::INFINITY, f64::min);
         prop_assert!((idx.k_xy_min / brute - 1.0).abs() < 1e-5);
-        let dz = deflection(&k, &Vector6::new(0.0, 0.0, 100.0, 0.0, 0.0, 0.0)).unwrap();
-        prop_assert!((idx.k_z / (100.0 / dz[2]) - 1.0).abs() < 1e-12);
-        let dphi = deflection(&k, &Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 100.0)).unwrap();
-        prop_assert!((idx.k_phi_z / (100.0 / dphi[5]) - 1.0).abs() < 1e-12);
+        let dz = deflection(&k, &from_parts(&Vector3::zeros(), &Vector3::new(0.0, 0.0, 100.0))).unwrap();
+        prop_assert!((idx.k_z / (100.0 / dz[LINEAR + 2]) - 1.0).abs() < 1e-12);
+        let dphi = deflection(&k, &from_parts(&Vector3::new(0.0, 0.0, 100.0), &Vector3::zeros())).unwrap();
+        prop_assert!((idx.k_phi_z / (100.0 / dphi[ANGULAR + 2]) - 1.0).abs() < 1e-12);
         // K delta = F
-        let f = Vector6::new(1.0, -2.0, 3.0, 0.1, 0.2, -0.3);
+        let f = Vector6::new(0.1, 0.2, -0.3, 1.0, -2.0, 3.0);
         prop_assert!((k * deflection(&k, &f).unwrap() - f).norm() < 1e-9 * f.norm());
     }
 
@@ -60,12 +62,12 @@ proptest! {
             let u = Vector3::from(d);
             if u.norm() < 1e-3 { continue; }
             let u = u.normalize();
-            let t = deflection(&k, &Vector6::new(u.x, u.y, u.z, 0.0, 0.0, 0.0)).unwrap();
-            let kt = 1.0 / t.xyz().norm();
+            let t = deflection(&k, &from_parts(&Vector3::zeros(), &u)).unwrap();
+            let kt = 1.0 / t.fixed_rows::<3>(LINEAR).norm();
             prop_assert!(kt >= range.translational_min * (1.0 - 1e-9));
             prop_assert!(kt <= range.translational_max * (1.0 + 1e-9));
-            let r = deflection(&k, &Vector6::new(0.0, 0.0, 0.0, u.x, u.y, u.z)).unwrap();
-            let kr = 1.0 / Vector3::new(r[3], r[4], r[5]).norm();
+            let r = deflection(&k, &from_parts(&u, &Vector3::zeros())).unwrap();
+            let kr = 1.0 / r.fixed_rows::<3>(ANGULAR).norm();
             prop_assert!(kr >= range.rotational_min * (1.0 - 1e-9));
             prop_assert!(kr <= range.rotational_max * (1.0 + 1e-9));
         }
@@ -102,7 +104,7 @@ fn requirements_as_constraints() {
 #[test]
 fn singular_stiffness_is_an_error() {
     let mut k = Matrix6::identity();
-    k[(5, 5)] = 0.0;
+    k[(ANGULAR + 2, ANGULAR + 2)] = 0.0;
     assert!(matches!(
         planar_stiffness(&k),
         Err(StiffnessError::NotPositiveDefinite { .. })

@@ -2,10 +2,22 @@
 
 use nalgebra::{Isometry3, Matrix6, SMatrix, Vector3};
 use pkm_kinematics::ParameterError;
+use pkm_stiffness::six_vector::{ANGULAR, LINEAR};
 use pkm_stiffness::{
     Beam, CrossSection, FrameStructure, JointAxis, Leg, LegElement, Material, SectionShape,
     StiffnessError, VjmModel,
 };
+
+/// A beam's local degrees of freedom `[theta_x, theta_y, theta_z, u, v, w]`: their indices in
+/// the workspace order (angular first).
+const DOFS: [usize; 6] = [
+    ANGULAR,
+    ANGULAR + 1,
+    ANGULAR + 2,
+    LINEAR,
+    LINEAR + 1,
+    LINEAR + 2,
+];
 
 fn steel_beam(length: f64, radius: f64) -> Beam {
     Beam::new(
@@ -24,20 +36,21 @@ fn rel(a: &Matrix6<f64>, b: &Matrix6<f64>) -> f64 {
 /// I_y = I_z = pi r^4/4, I_x = I_y + I_z).
 #[test]
 fn cantilever_compliance_is_eq_2_35() {
+    let [tx, ty, tz, u, v, w] = DOFS;
     let (l, r) = (0.62, 0.026);
     let pi = std::f64::consts::PI;
     let (e, g) = (210e9, 210e9 / (2.0 * 1.3));
     let (a, i) = (pi * r * r, pi * r.powi(4) / 4.0);
     let c = steel_beam(l, r).compliance();
     let expect = [
-        ((0, 0), l / (e * a)),
-        ((1, 1), l.powi(3) / (3.0 * e * i)),
-        ((1, 5), l * l / (2.0 * e * i)),
-        ((2, 2), l.powi(3) / (3.0 * e * i)),
-        ((2, 4), -l * l / (2.0 * e * i)),
-        ((3, 3), l / (g * 2.0 * i)),
-        ((4, 4), l / (e * i)),
-        ((5, 5), l / (e * i)),
+        ((u, u), l / (e * a)),
+        ((v, v), l.powi(3) / (3.0 * e * i)),
+        ((v, tz), l * l / (2.0 * e * i)),
+        ((w, w), l.powi(3) / (3.0 * e * i)),
+        ((w, ty), -l * l / (2.0 * e * i)),
+        ((tx, tx), l / (g * 2.0 * i)),
+        ((ty, ty), l / (e * i)),
+        ((tz, tz), l / (e * i)),
     ];
     let mut rebuilt = Matrix6::zeros();
     for ((r, s), v) in expect {
@@ -89,6 +102,7 @@ fn two_collinear_beams_are_one_long_beam() {
 /// beam 1 by the moment F_z L2). VJM and MSA reproduce it, and agree on the whole matrix.
 #[test]
 fn l_frame_matches_hand_formula_and_msa() {
+    let w = DOFS[5];
     let (l1, l2, r) = (0.4, 0.25, 0.012);
     let section = CrossSection::solid_circle(r).unwrap();
     let steel = Material::steel();
@@ -109,7 +123,7 @@ fn l_frame_matches_hand_formula_and_msa() {
     let ei = steel.youngs_modulus() * section.i_y();
     let gj = steel.shear_modulus() * section.torsion_constant();
     let hand = (l1.powi(3) + l2.powi(3)) / (3.0 * ei) + l1 * l2 * l2 / gj;
-    assert!((c[(2, 2)] / hand - 1.0).abs() < 1e-12);
+    assert!((c[(w, w)] / hand - 1.0).abs() < 1e-12);
 
     let mut frame = FrameStructure::new();
     let root = frame.ground(Vector3::zeros()).unwrap();
@@ -134,19 +148,17 @@ fn frame_element_has_six_rigid_modes() {
     assert!((k - k.transpose()).norm() == 0.0);
     let l = beam.length();
     for mode in 0..6 {
-        // rigid twist (translation; rotation) of the root, applied to both nodes
-        let mut twist = [0.0; 6];
+        // rigid twist (rotation; translation) of the root, applied to both nodes
+        let mut twist = nalgebra::Vector6::zeros();
         twist[mode] = 1.0;
-        let t = Vector3::new(twist[0], twist[1], twist[2]);
-        let w = Vector3::new(twist[3], twist[4], twist[5]);
+        let w = twist.fixed_rows::<3>(ANGULAR).into_owned();
+        let t = twist.fixed_rows::<3>(LINEAR).into_owned();
         let tip = t + w.cross(&Vector3::new(l, 0.0, 0.0));
-        let u = SMatrix::<f64, 12, 1>::from_iterator(
-            t.iter()
-                .chain(w.iter())
-                .chain(tip.iter())
-                .chain(w.iter())
-                .copied(),
-        );
+        let mut u = SMatrix::<f64, 12, 1>::zeros();
+        for (node, translation) in [(0, t), (6, tip)] {
+            u.fixed_rows_mut::<3>(node + ANGULAR).copy_from(&w);
+            u.fixed_rows_mut::<3>(node + LINEAR).copy_from(&translation);
+        }
         assert!((k * u).norm() < 1e-6 * k.norm(), "rigid mode {mode}");
     }
     let eig = nalgebra::SymmetricEigen::new(k).eigenvalues;
@@ -157,18 +169,19 @@ fn frame_element_has_six_rigid_modes() {
 /// Issue check: bending stiffness scales as r^4 and axial stiffness as r^2, and all as E.
 #[test]
 fn beam_stiffness_scaling() {
+    let [tx, ty, tz, u, v, w] = DOFS;
     let (k1, k2) = (
         steel_beam(0.5, 0.01).stiffness(),
         steel_beam(0.5, 0.02).stiffness(),
     );
     for (i, j, power) in [
-        (0, 0, 2),
-        (1, 1, 4),
-        (2, 2, 4),
-        (3, 3, 4),
-        (4, 4, 4),
-        (5, 5, 4),
-        (1, 5, 4),
+        (u, u, 2),
+        (v, v, 4),
+        (w, w, 4),
+        (tx, tx, 4),
+        (ty, ty, 4),
+        (tz, tz, 4),
+        (v, tz, 4),
     ] {
         let ratio = k2[(i, j)] / k1[(i, j)];
         assert!((ratio / 2f64.powi(power) - 1.0).abs() < 1e-12, "K[{i},{j}]");
@@ -352,7 +365,7 @@ fn leg_with_rank_one_compliance() {
     let u = Vector3::new(0.3f64.cos(), 0.3f64.sin(), 0.0);
     let mut expected = Matrix6::zeros();
     expected
-        .fixed_view_mut::<3, 3>(0, 0)
+        .fixed_view_mut::<3, 3>(LINEAR, LINEAR)
         .copy_from(&(k_act * u * u.transpose()));
     assert!(rel(&k, &expected) < 1e-9, "{k}");
 }

@@ -2,6 +2,7 @@
 
 use nalgebra::{DMatrix, Matrix2, Matrix6};
 use pkm_kinematics::ParameterError;
+use pkm_stiffness::six_vector::{ANGULAR, LINEAR};
 use pkm_stiffness::{StiffnessError, natural_frequencies};
 
 /// Two equal masses m in a chain ground-k-m-k-m: omega^2 = (3 -+ sqrt 5)/2 k/m
@@ -29,10 +30,11 @@ fn two_mass_chain() {
 
 /// A rigid platform of mass m and principal inertia J on a diagonal 6x6 Cartesian stiffness:
 /// omega_i = sqrt(k_i / m_i); a coupled, non-diagonal mass matrix is checked by the residual.
+/// Rows `(rot_x, rot_y, rot_z, x, y, z)` (pkm_stiffness::six_vector).
 #[test]
 fn platform_on_diagonal_stiffness_and_coupled_mass() {
-    let k = [4e6, 9e6, 1e6, 2e4, 3e4, 5e4];
-    let m = [2.0, 2.0, 2.0, 0.01, 0.02, 0.03];
+    let k = [2e4, 3e4, 5e4, 4e6, 9e6, 1e6];
+    let m = [0.01, 0.02, 0.03, 2.0, 2.0, 2.0];
     let kk = Matrix6::from_diagonal(&k.into());
     let mm = Matrix6::from_diagonal(&m.into());
     let modes = natural_frequencies(&kk, &mm).unwrap();
@@ -42,11 +44,12 @@ fn platform_on_diagonal_stiffness_and_coupled_mass() {
         assert!((w / e - 1.0).abs() < 1e-12);
     }
     // a point mass off the reference point couples translation and rotation
+    let (y, rot_z) = (LINEAR + 1, ANGULAR + 2);
     let mut coupled = mm;
     let arm = 0.05 * 2.0;
-    coupled[(1, 5)] = arm;
-    coupled[(5, 1)] = arm;
-    coupled[(5, 5)] += 0.05 * 0.05 * 2.0;
+    coupled[(y, rot_z)] = arm;
+    coupled[(rot_z, y)] = arm;
+    coupled[(rot_z, rot_z)] += 0.05 * 0.05 * 2.0;
     let modes = natural_frequencies(&kk, &coupled).unwrap();
     for (i, w) in modes.angular_frequencies.iter().enumerate() {
         let phi = modes.shapes.column(i);

@@ -2,10 +2,11 @@
 //! machine; the kinematic limit of rigid links; the drop towards Q- and singular postures;
 //! errors.
 
-use nalgebra::{Matrix3, Matrix6, Vector3, Vector6};
+use nalgebra::{Matrix3, Matrix6, Vector3};
 use pkm_kinematics::ParameterError;
 use pkm_kinematics::mechanisms::LegGeometry;
 use pkm_kinematics::{KinematicsError, Mechanism, Orthoglide, WorkingMode};
+use pkm_stiffness::six_vector::{ANGULAR, LINEAR, from_parts};
 use pkm_stiffness::{
     ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, OrthoglideStiffnessSpec,
     SectionShape, StiffnessError, StiffnessModel, TranslationalStiffness, deflection,
@@ -111,14 +112,14 @@ proptest! {
         // Q e_x = e_y, Q e_y = e_z, Q e_z = e_x
         let q = Matrix3::new(0.0, 0.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0);
         let mut q6 = Matrix6::zeros();
-        q6.fixed_view_mut::<3, 3>(0, 0).copy_from(&q);
-        q6.fixed_view_mut::<3, 3>(3, 3).copy_from(&q);
+        q6.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&q);
+        q6.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&q);
         let k = model.stiffness_at(&p, WorkingMode(0)).unwrap();
         let k_permuted = model.stiffness_at(&(q * p), WorkingMode(0)).unwrap();
         prop_assert!(rel(&k_permuted, &(q6 * k * q6.transpose())) < 1e-9);
     }
 
-    /// `C_t f` equals the translation of the full 6-D deflection `K^-1 (f; 0)` (eq. 2.4).
+    /// `C_t f` equals the translation of the full 6-D deflection `K^-1 (0; f)` (eq. 2.4).
     #[test]
     fn translational_compliance_is_the_force_block_of_k_inverse(
         unit in prop::array::uniform3(-1.0f64..1.0),
@@ -130,9 +131,9 @@ proptest! {
         let k = model.stiffness_at(&p, WorkingMode(0)).unwrap();
         let t = TranslationalStiffness::from_cartesian(&k).unwrap();
         let f = Vector3::from(force);
-        let full = deflection(&k, &Vector6::new(f.x, f.y, f.z, 0.0, 0.0, 0.0)).unwrap();
+        let full = deflection(&k, &from_parts(&Vector3::zeros(), &f)).unwrap();
         let delta = t.deflection(&f);
-        prop_assert!((delta - full.fixed_rows::<3>(0)).norm() <= 1e-9 * delta.norm());
+        prop_assert!((delta - full.fixed_rows::<3>(LINEAR)).norm() <= 1e-9 * delta.norm());
         prop_assert!((t.stiffness * t.compliance - Matrix3::identity()).norm() < 1e-9);
     }
 }
@@ -150,8 +151,8 @@ fn isotropic_point_is_isotropic() {
         let t = TranslationalStiffness::from_cartesian(&k).unwrap();
         assert!(t.max_stiffness / t.min_stiffness - 1.0 < 1e-9, "{t:?}");
         for block in [
-            k.fixed_view::<3, 3>(0, 0).into_owned(),
-            k.fixed_view::<3, 3>(3, 3).into_owned(),
+            k.fixed_view::<3, 3>(LINEAR, LINEAR).into_owned(),
+            k.fixed_view::<3, 3>(ANGULAR, ANGULAR).into_owned(),
         ] {
             let e = block.symmetric_eigenvalues();
             assert!(e.max() / e.min() - 1.0 < 1e-9, "{block}");
@@ -200,7 +201,7 @@ fn rigid_links_give_the_kinematic_stiffness() {
                 .unwrap();
                 let k = model.stiffness(&p, &rho).unwrap();
                 let t = TranslationalStiffness::from_cartesian(&k).unwrap();
-                let k_tt = k.fixed_view::<3, 3>(0, 0).into_owned();
+                let k_tt = k.fixed_view::<3, 3>(LINEAR, LINEAR).into_owned();
                 (
                     (t.compliance - c_kin).norm() / c_kin.norm(),
                     (k_tt - k_kin).norm() / k_kin.norm(),

@@ -3,6 +3,7 @@
 use nalgebra::{DMatrix, Isometry3, Matrix3, Matrix6, Rotation2, Vector3};
 use pkm_kinematics::ParameterError;
 use pkm_kinematics::{KinematicsError, Mechanism, Prr3, WorkingMode};
+use pkm_stiffness::six_vector::{ANGULAR, LINEAR, from_parts};
 use pkm_stiffness::{
     ActuatorStiffness, CrossSection, Leg, LegElement, Material, Prr3Stiffness, Prr3StiffnessSpec,
     SectionShape, StiffnessError, StiffnessModel, VjmModel,
@@ -63,7 +64,7 @@ proptest! {
         }
         let (frame, platform) = m.msa_structure(&x, &q).unwrap();
         let msa = frame.condensed_stiffness(platform).unwrap();
-        for (i, j) in [0usize, 1, 5].iter().flat_map(|&i| [2usize, 3, 4].map(|j| (i, j))) {
+        for (i, j) in Prr3Stiffness::IN_PLANE.iter().flat_map(|&i| Prr3Stiffness::OUT_OF_PLANE.map(|j| (i, j))) {
             prop_assert!(msa[(i, j)].abs() <= 1e-9 * msa.amax(), "K[{i}][{j}] = {}", msa[(i, j)]);
         }
     }
@@ -117,8 +118,8 @@ proptest! {
         .unwrap();
         let qm = turn.rotation.to_rotation_matrix().into_inner();
         let mut t = Matrix6::zeros();
-        t.fixed_view_mut::<3, 3>(0, 0).copy_from(&qm);
-        t.fixed_view_mut::<3, 3>(3, 3).copy_from(&qm);
+        t.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&qm);
+        t.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&qm);
         let k = vjm.cartesian_stiffness().unwrap();
         let expected = t * k * t.transpose();
         let k_turned = turned.cartesian_stiffness().unwrap();
@@ -146,8 +147,8 @@ proptest! {
         prop_assert!((q2 - Vector3::new(q[2], q[0], q[1])).norm() < 1e-9);
         let r3 = Matrix3::new(turn[(0, 0)], turn[(0, 1)], 0.0, turn[(1, 0)], turn[(1, 1)], 0.0, 0.0, 0.0, 1.0);
         let mut t = Matrix6::zeros();
-        t.fixed_view_mut::<3, 3>(0, 0).copy_from(&r3);
-        t.fixed_view_mut::<3, 3>(3, 3).copy_from(&r3);
+        t.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&r3);
+        t.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&r3);
         let k = m.stiffness(&x, &q).unwrap();
         let k2 = m.stiffness(&x2, &q2).unwrap();
         prop_assert!(rel(&k2, &(t * k * t.transpose())) < 1e-9);
@@ -176,12 +177,12 @@ fn in_plane_block_matches_kinematic_jacobian() {
         k_in += row * row.transpose() / c;
     }
     let k = m.stiffness(&x, &q).unwrap();
-    let idx = [0, 1, 5];
+    let idx = Prr3Stiffness::IN_PLANE;
     let block = Matrix3::from_fn(|i, j| k[(idx[i], idx[j])]);
     assert!((block - k_in).norm() < 1e-9 * k_in.norm());
     // and the planar and out-of-plane blocks are decoupled
     for i in idx {
-        for j in [2, 3, 4] {
+        for j in Prr3Stiffness::OUT_OF_PLANE {
             assert!(k[(i, j)].abs() < 1e-9 * k.norm());
         }
     }
@@ -251,7 +252,7 @@ fn passive_jacobian_matches_finite_differences() {
         let (plus, minus) = (moved(h), moved(-h));
         let dp = (plus.translation.vector - minus.translation.vector) / (2.0 * h);
         let dr = (plus.rotation * minus.rotation.inverse()).scaled_axis() / (2.0 * h);
-        let fd = nalgebra::Vector6::new(dp.x, dp.y, dp.z, dr.x, dr.y, dr.z);
+        let fd = from_parts(&dr, &dp);
         assert!(
             (fd - j_q.column(col)).norm() < 1e-6,
             "column {col}: {fd} vs {}",

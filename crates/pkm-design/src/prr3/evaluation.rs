@@ -226,7 +226,7 @@ impl Prr3Study {
     ) -> Option<f64> {
         use pkm_dynamics::InverseDynamics;
         let k6 = m.stiffness.stiffness(x, q).ok()?;
-        let idx = [0, 1, 5];
+        let idx = pkm_stiffness::Prr3Stiffness::IN_PLANE;
         let k = pkm_kinematics::na::Matrix3::from_fn(|r, c| k6[(idx[r], idx[c])]);
         let masses = Prr3Masses::new(
             d[3],
