@@ -2,14 +2,16 @@
 //! virtual joint method and matrix structural analysis on the same model, and the inverse
 //! kinematics as a baseline of what a design loop already pays per pose. The same for the
 //! Orthoglide 3-axis (closed form against MSA, with the inverse kinematics and kinematic
-//! Jacobian as the baseline a path-placement sample already pays).
+//! Jacobian as the baseline a path-placement sample already pays). And the MSA condensation
+//! at scale: the 3-PRR with every beam meshed into `n` elements, from 33 to about 10 000
+//! unknowns, dense (nalgebra) against sparse (faer) in the same run.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use pkm_kinematics::{Mechanism, Prr3, WorkingMode};
 use pkm_stiffness::{
     ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
-    Prr3StiffnessSpec,
+    Prr3StiffnessSpec, Solver,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -31,16 +33,20 @@ fn poses(model: &Prr3Stiffness) -> Vec<(Vector3<f64>, Vector3<f64>)> {
     out
 }
 
-fn bench(c: &mut Criterion) {
-    // design I of Table 2.4, with a compliant actuator so that every spring of (2.34) is present
-    let model = Prr3Stiffness::new(Prr3StiffnessSpec {
+/// Design I of Table 2.4, with a compliant actuator so that every spring of (2.34) is present.
+fn prr3_model() -> Prr3Stiffness {
+    Prr3Stiffness::new(Prr3StiffnessSpec {
         robot: Prr3::new(1.412, 0.319, 0.620).expect("valid design"),
         leg_section: CrossSection::solid_circle(0.026).expect("valid radius"),
         platform_section: CrossSection::solid_circle(0.023).expect("valid radius"),
         material: Material::steel(),
         actuator: ActuatorStiffness::Spring { stiffness: 1e8 },
     })
-    .expect("valid model");
+    .expect("valid model")
+}
+
+fn bench(c: &mut Criterion) {
+    let model = prr3_model();
     let poses = poses(&model);
     let mut group = c.benchmark_group("prr3_stiffness_one_pose");
     let mut i = 0;
@@ -161,5 +167,37 @@ fn bench_orthoglide(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench, bench_orthoglide);
+/// Largest structure the dense path is run on: its `K` alone is `8 n^2` bytes (72 MB at
+/// 3 000 unknowns, 800 MB at 10 000, which a shared machine cannot spare) and its Cholesky
+/// `n^3 / 3` flops.
+const DENSE_MAX_DOF: usize = 3_100;
+
+fn bench_msa_scale(c: &mut Criterion) {
+    let model = prr3_model();
+    let x = Vector3::new(0.02, 0.05, 0.6);
+    let q = model
+        .robot()
+        .inverse_kinematics(&x, WorkingMode(0))
+        .expect("reachable");
+    let mut group = c.benchmark_group("msa_condensation");
+    group.sample_size(10);
+    // 33 + 36 (n - 1) unknowns: 33, 105, 141, 177, 321, 1005, 3021, 10005
+    for elements in [1, 3, 4, 5, 9, 28, 84, 278] {
+        let (frame, node) = model
+            .msa_structure_meshed(&x, &q, elements)
+            .expect("valid structure");
+        let dof = frame.dof_count();
+        for (name, solver) in [("dense", Solver::Dense), ("sparse", Solver::Sparse)] {
+            if solver == Solver::Dense && dof > DENSE_MAX_DOF {
+                continue;
+            }
+            group.bench_function(format!("{name}_{dof}_dof"), |b| {
+                b.iter(|| black_box(frame.condensed_stiffness_with(black_box(node), solver)))
+            });
+        }
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench, bench_orthoglide, bench_msa_scale);
 criterion_main!(benches);

@@ -86,6 +86,17 @@ pub enum StiffnessError {
         /// Number of nodes.
         count: usize,
     },
+    /// The sparse solver of a large structure failed for a reason that is not a property of
+    /// the structure (it could not allocate its factorization, or an index overflowed): use
+    /// [`crate::Solver::Dense`] for a structure that fits in memory as a dense matrix, or
+    /// mesh it more coarsely.
+    #[error("{what}: {reason}")]
+    SparseSolver {
+        /// Which step (e.g. `"sparse Cholesky factorization of K_ff"`).
+        what: &'static str,
+        /// What went wrong.
+        reason: &'static str,
+    },
     /// The kinematics rejected the pose (unreachable, singular, non-finite, invalid mode).
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),

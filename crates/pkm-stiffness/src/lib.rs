@@ -28,7 +28,7 @@ pub use beam::Beam;
 pub use error::{Result, StiffnessError};
 pub use frequency::{NaturalModes, natural_frequencies};
 pub use material::{Material, MaterialSpec};
-pub use msa::{FrameStructure, NodeId};
+pub use msa::{FrameStructure, NodeId, SPARSE_FROM_DOF, Solver};
 pub use orthoglide::{OrthoglideStiffness, OrthoglideStiffnessSpec, TranslationalStiffness};
 pub use prr3::{ActuatorStiffness, Prr3Stiffness, Prr3StiffnessSpec};
 pub use section::{CrossSection, SectionShape};

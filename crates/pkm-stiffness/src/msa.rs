@@ -7,6 +7,37 @@
 //! complement) onto the node of the platform. Sizes are dynamic: this is the reference, not a
 //! hot path.
 //!
+//! # Meshing
+//! [`FrameStructure::meshed_beam`] splits a straight beam into `n` elements (`6 (n - 1)` more
+//! unknowns); [`crate::Prr3Stiffness::msa_structure_meshed`] meshes every beam of the 3-PRR.
+//! Euler-Bernoulli elements are exact for nodal loads, so the condensed stiffness does not
+//! change (`tests/msa.rs`: 1, 4, 64 elements to 1e-9); a mesh gives the unknowns that a
+//! compliant frame, intermediate supports or distributed masses need. The round-off of the
+//! condensation grows with the mesh (a short element's bending stiffness `12 E I / l^3`
+//! grows as `n^3`, the condensed result does not): on the whole 3-PRR, 3e-13 at 4 elements
+//! per beam, 1e-11 at 16, 3.4e-9 at 64 (observed).
+//!
+//! # Two solvers for the condensation
+//! `K_C = K_cc - K_fc^T X` with `K_ff X = K_fc`, `c` the 6 unknowns of the condensation node
+//! and `f` the `n - 6` others:
+//!
+//! * [`Solver::Dense`]: the global `K` assembled as a dense nalgebra matrix, `K_ff` copied and
+//!   factored by a dense Cholesky: `O(n^2)` memory (800 MB at 10 000 unknowns) and `O(n^3)`
+//!   time;
+//! * [`Solver::Sparse`]: the entries assembled as triplets into faer's `SparseColMat` (only
+//!   the lower triangle of `K_ff` is kept), a sparse Cholesky `L L^T` with faer's
+//!   fill-reducing ordering, six sparse solves for `X`: for chains of beams, the factor has
+//!   `O(n)` entries and time and memory grow about linearly (measured: x 3.0 from 1 005 to
+//!   3 021 unknowns, x 3.4 from 3 021 to 10 005).
+//!
+//! [`FrameStructure::condensed_stiffness`] takes the dense path below [`SPARSE_FROM_DOF`]
+//! (150) unknowns and the sparse one from there: the measured crossover is at about 140
+//! unknowns (dense 1.6 times faster at 33 unknowns, even at 141, sparse 2 times faster at 177,
+//! 12 at 321, 56 at 1 005, over 1 000 at 3 021; `docs/performance/stiffness.md`). The
+//! thesis' structures (the 3-PRR's 33 unknowns, the Orthoglide's 117) stay on the dense path.
+//! [`FrameStructure::condensed_stiffness_with`] chooses explicitly; both give the same matrix
+//! to round-off (`tests/msa.rs`, 1e-9 relative).
+//!
 //! # Degrees of freedom
 //! Each node's 6 displacements `(rotation; translation)` (rad; m, angular first as in
 //! [`crate::six_vector`]) in base axes are linear combinations
@@ -23,6 +54,26 @@ use crate::material::Material;
 use crate::section::CrossSection;
 use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::{JointAxis, JointKind, smallest_relative_eigenvalue};
+
+mod sparse;
+
+/// The `what` of the error for a structure that is still a mechanism with the condensation
+/// node clamped.
+const CLAMPED: &str = "MSA stiffness with the condensation node clamped";
+
+/// Number of unknowns from which [`FrameStructure::condensed_stiffness`] takes the sparse path
+/// (measured crossover, see the [module documentation](self)).
+pub const SPARSE_FROM_DOF: usize = 150;
+
+/// How [`FrameStructure::condensed_stiffness_with`] solves the condensation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Solver {
+    /// Dense nalgebra matrices: `O(n^2)` memory, `O(n^3)` time; fastest for small structures.
+    Dense,
+    /// Sparse triplet assembly and sparse Cholesky (faer): memory and time close to linear
+    /// in the number of unknowns for chains of beams.
+    Sparse,
+}
 
 /// Index of a node of a [`FrameStructure`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -249,9 +300,71 @@ impl FrameStructure {
         Ok(())
     }
 
-    /// Assembled global stiffness over the structure's unknowns.
-    fn assemble(&self) -> DMatrix<f64> {
-        let mut k = DMatrix::zeros(self.unknowns, self.unknowns);
+    /// A straight beam from `from` to `to` meshed into `elements` equal Euler-Bernoulli
+    /// elements: `elements - 1` free nodes are created, evenly spaced on the segment, and
+    /// returned in order from `from` to `to`. One element is [`FrameStructure::beam`].
+    ///
+    /// Euler-Bernoulli frame elements are exact for loads at their nodes, so a meshed beam
+    /// loaded at its ends gives the one-element stiffness (to round-off); the mesh adds the
+    /// degrees of freedom a finer model (a compliant frame, distributed masses, intermediate
+    /// supports) needs.
+    ///
+    /// # Example
+    /// A cantilever in 8 elements condensed at its tip is the one-element cantilever:
+    /// ```
+    /// use pkm_stiffness::{Beam, CrossSection, FrameStructure, Material};
+    /// use nalgebra::Vector3;
+    /// let (section, steel) = (CrossSection::solid_circle(0.01)?, Material::steel());
+    /// let mut frame = FrameStructure::new();
+    /// let root = frame.ground(Vector3::zeros())?;
+    /// let tip = frame.free_node(Vector3::new(0.5, 0.0, 0.0))?;
+    /// let inner = frame.meshed_beam(root, tip, 8, section, steel, Vector3::z())?;
+    /// assert_eq!((inner.len(), frame.dof_count()), (7, 48));
+    /// let k = frame.condensed_stiffness(tip)?;
+    /// let expected = Beam::new(0.5, section, steel)?.stiffness();
+    /// assert!((k - expected).norm() < 1e-9 * expected.norm());
+    /// # Ok::<(), pkm_stiffness::StiffnessError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// As [`FrameStructure::beam`]; [`StiffnessError::Parameter`] for `elements = 0`.
+    pub fn meshed_beam(
+        &mut self,
+        from: NodeId,
+        to: NodeId,
+        elements: usize,
+        section: CrossSection,
+        material: Material,
+        z_reference: Vector3<f64>,
+    ) -> Result<Vec<NodeId>> {
+        if elements == 0 {
+            return Err(StiffnessError::Parameter(ParameterError {
+                name: "elements",
+                value: 0.0,
+                reason: "a beam needs at least one element",
+            }));
+        }
+        let (a, b) = (self.node(from)?.position, self.node(to)?.position);
+        let mut inner = Vec::with_capacity(elements - 1);
+        let mut previous = from;
+        for k in 1..=elements {
+            let next = if k == elements {
+                to
+            } else {
+                let node = self.free_node(a + (b - a) * (k as f64 / elements as f64))?;
+                inner.push(node);
+                node
+            };
+            self.beam(previous, next, section, material, z_reference)?;
+            previous = next;
+        }
+        Ok(inner)
+    }
+
+    /// Calls `add(i, j, value)` for every contribution `K[i][j] += value` of the global
+    /// stiffness over the structure's unknowns (element matrices in base axes, then springs);
+    /// a pair `(i, j)` can receive several contributions.
+    fn for_each_entry(&self, mut add: impl FnMut(usize, usize, f64)) {
         for element in &self.elements {
             let mut t = SMatrix::<f64, 12, 12>::zeros();
             for block in 0..4 {
@@ -264,27 +377,46 @@ impl FrameStructure {
                 for b in 0..12 {
                     for &(i, ci) in dof(a) {
                         for &(j, cj) in dof(b) {
-                            k[(i, j)] += ci * cj * ke[(a, b)];
+                            add(i, j, ci * cj * ke[(a, b)]);
                         }
                     }
                 }
             }
         }
         for &(i, s) in &self.springs {
-            k[(i, i)] += s;
+            add(i, i, s);
         }
-        k
     }
 
     /// The 6x6 Cartesian stiffness at `node` (base axes, rows and columns
     /// `(rot_x, rot_y, rot_z, x, y, z)`), every other unknown condensed out:
-    /// `K_C = K_mm - K_ms K_ss^-1 K_sm`.
+    /// `K_C = K_cc - K_cf K_ff^-1 K_fc` (static condensation, the Schur complement of the
+    /// other unknowns `f`), with the solver chosen by size: [`Solver::Dense`] below
+    /// [`SPARSE_FROM_DOF`] unknowns, [`Solver::Sparse`] from there on (see the
+    /// [module documentation](self) for the crossover).
     ///
     /// # Errors
     /// [`StiffnessError::UnknownNode`]; [`StiffnessError::Parameter`] if `node` is not a
     /// free node; [`StiffnessError::NotPositiveDefinite`] if the structure with `node` clamped
     /// is still a mechanism (e.g. a leg at a singular posture, or an unloaded joint).
     pub fn condensed_stiffness(&self, node: NodeId) -> Result<Matrix6<f64>> {
+        let solver = if self.unknowns < SPARSE_FROM_DOF {
+            Solver::Dense
+        } else {
+            Solver::Sparse
+        };
+        self.condensed_stiffness_with(node, solver)
+    }
+
+    /// [`FrameStructure::condensed_stiffness`] with an explicit `solver`; both give the same
+    /// matrix to round-off.
+    ///
+    /// # Errors
+    /// As [`FrameStructure::condensed_stiffness`]. For a singular structure the dense path
+    /// reports the smallest relative eigenvalue of `K_ff`; the sparse path reports `NaN` there
+    /// (an eigenvalue of a large sparse matrix is not computed for an error message), and
+    /// [`StiffnessError::SparseSolver`] if faer cannot allocate its factorization.
+    pub fn condensed_stiffness_with(&self, node: NodeId, solver: Solver) -> Result<Matrix6<f64>> {
         let master = self.node(node)?;
         if !master.free {
             return Err(StiffnessError::Parameter(ParameterError {
@@ -293,31 +425,42 @@ impl FrameStructure {
                 reason: "must be a free node (created by `free_node`)",
             }));
         }
-        let masters: Vec<usize> = master.dofs.iter().map(|d| d[0].0).collect();
-        let slaves: Vec<usize> = (0..self.unknowns)
-            .filter(|i| !masters.contains(i))
-            .collect();
-        let k = self.assemble();
-        let pick = |rows: &[usize], cols: &[usize]| {
-            DMatrix::from_fn(rows.len(), cols.len(), |r, c| k[(rows[r], cols[c])])
-        };
-        let k_mm = pick(&masters, &masters);
-        let condensed = if slaves.is_empty() {
-            k_mm
-        } else {
-            let k_ss = pick(&slaves, &slaves);
-            let k_sm = pick(&slaves, &masters);
-            let chol =
-                k_ss.clone()
-                    .cholesky()
-                    .ok_or_else(|| StiffnessError::NotPositiveDefinite {
-                        what: "MSA stiffness with the condensation node clamped",
-                        smallest: smallest_relative_eigenvalue(&k_ss),
-                    })?;
-            k_mm - k_sm.transpose() * chol.solve(&k_sm)
+        let masters: [usize; 6] = std::array::from_fn(|k| master.dofs[k][0].0);
+        let condensed = match solver {
+            Solver::Dense => self.condense_dense(&masters)?,
+            Solver::Sparse => {
+                sparse::condense(self.unknowns, &masters, |add| self.for_each_entry(add))?
+            }
         };
         Ok(Matrix6::from_fn(|r, c| {
             0.5 * (condensed[(r, c)] + condensed[(c, r)])
         }))
+    }
+
+    /// Dense assembly and condensation (nalgebra, Cholesky of the dense `K_ff`).
+    fn condense_dense(&self, masters: &[usize; 6]) -> Result<Matrix6<f64>> {
+        let mut k = DMatrix::zeros(self.unknowns, self.unknowns);
+        self.for_each_entry(|i, j, v| k[(i, j)] += v);
+        let slaves: Vec<usize> = (0..self.unknowns)
+            .filter(|i| !masters.contains(i))
+            .collect();
+        let pick = |rows: &[usize], cols: &[usize]| {
+            DMatrix::from_fn(rows.len(), cols.len(), |r, c| k[(rows[r], cols[c])])
+        };
+        let k_mm = Matrix6::from_fn(|r, c| k[(masters[r], masters[c])]);
+        if slaves.is_empty() {
+            return Ok(k_mm);
+        }
+        let k_ss = pick(&slaves, &slaves);
+        let k_sm = pick(&slaves, masters);
+        let chol = k_ss
+            .clone()
+            .cholesky()
+            .ok_or_else(|| StiffnessError::NotPositiveDefinite {
+                what: CLAMPED,
+                smallest: smallest_relative_eigenvalue(&k_ss),
+            })?;
+        let reduced = k_sm.transpose() * chol.solve(&k_sm);
+        Ok(k_mm - Matrix6::from_fn(|r, c| reduced[(r, c)]))
     }
 }

@@ -375,6 +375,22 @@ impl Prr3Stiffness {
     /// # Errors
     /// As [`Prr3Stiffness::stiffness`].
     pub fn msa_structure(&self, x: &Vector<3>, q: &Vector<3>) -> Result<(FrameStructure, NodeId)> {
+        self.msa_structure_meshed(x, q, 1)
+    }
+
+    /// [`Prr3Stiffness::msa_structure`] with every beam meshed into `elements` elements
+    /// ([`FrameStructure::meshed_beam`]): `36 (elements - 1)` more unknowns, the same
+    /// condensed stiffness (the elements are exact for end loads). It scales the MSA to
+    /// thousands of unknowns (the sparse path of [`FrameStructure::condensed_stiffness`]).
+    ///
+    /// # Errors
+    /// As [`Prr3Stiffness::stiffness`]; [`StiffnessError::Parameter`] for `elements = 0`.
+    pub fn msa_structure_meshed(
+        &self,
+        x: &Vector<3>,
+        q: &Vector<3>,
+        elements: usize,
+    ) -> Result<(FrameStructure, NodeId)> {
         let legs = self.assembled_legs(x, q)?;
         let spec = &self.spec;
         let at = |p: Vector2<f64>| Vector3::new(p.x, p.y, 0.0);
@@ -389,11 +405,19 @@ impl Prr3Stiffness {
             }
             let foot = frame.joint(slider, JointAxis::revolute(z), None)?;
             let knee = frame.free_node(at(leg.c_point))?;
-            frame.beam(foot, knee, spec.leg_section, spec.material, Vector3::z())?;
+            frame.meshed_beam(
+                foot,
+                knee,
+                elements,
+                spec.leg_section,
+                spec.material,
+                Vector3::z(),
+            )?;
             let elbow = frame.joint(knee, JointAxis::revolute(z), None)?;
-            frame.beam(
+            frame.meshed_beam(
                 elbow,
                 platform,
+                elements,
                 spec.platform_section,
                 spec.material,
                 Vector3::z(),

@@ -374,6 +374,7 @@ fn public_types_are_send_sync() {
     check::<Prr3Stiffness>();
     check::<VjmModel>();
     check::<pkm_stiffness::FrameStructure>();
+    check::<pkm_stiffness::Solver>();
     check::<StiffnessError>();
     check::<pkm_stiffness::NaturalModes>();
 }
