@@ -10,7 +10,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
 use pkm_kinematics::{Mechanism, Prr3, WorkingMode};
 use pkm_stiffness::{
-    ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
+    ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Mesh, Prr3Stiffness,
     Prr3StiffnessSpec, Solver,
 };
 use rand::{RngExt, SeedableRng};
@@ -184,7 +184,7 @@ fn bench_msa_scale(c: &mut Criterion) {
     // 33 + 36 (n - 1) unknowns: 33, 105, 141, 177, 321, 1005, 3021, 10005
     for elements in [1, 3, 4, 5, 9, 28, 84, 278] {
         let (frame, node) = model
-            .msa_structure_meshed(&x, &q, elements)
+            .msa_structure_meshed(&x, &q, Prr3Mesh::rigid_base(elements))
             .expect("valid structure");
         let dof = frame.dof_count();
         for (name, solver) in [("dense", Solver::Dense), ("sparse", Solver::Sparse)] {

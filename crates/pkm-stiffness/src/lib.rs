@@ -30,7 +30,7 @@ pub use frequency::{NaturalModes, natural_frequencies};
 pub use material::{Material, MaterialSpec};
 pub use msa::{FrameStructure, NodeId, SPARSE_FROM_DOF, Solver};
 pub use orthoglide::{OrthoglideStiffness, OrthoglideStiffnessSpec, TranslationalStiffness};
-pub use prr3::{ActuatorStiffness, Prr3Stiffness, Prr3StiffnessSpec};
+pub use prr3::{ActuatorStiffness, Prr3Mesh, Prr3Stiffness, Prr3StiffnessSpec};
 pub use section::{CrossSection, SectionShape};
 pub use vjm::{JointAxis, JointKind, Leg, LegElement, LegJacobians, VjmModel};
 

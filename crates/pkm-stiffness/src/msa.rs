@@ -12,7 +12,10 @@
 //! unknowns); [`crate::Prr3Stiffness::msa_structure_meshed`] meshes every beam of the 3-PRR.
 //! Euler-Bernoulli elements are exact for nodal loads, so the condensed stiffness does not
 //! change (`tests/msa.rs`: 1, 4, 64 elements to 1e-9); a mesh gives the unknowns that a
-//! compliant frame, intermediate supports or distributed masses need. The round-off of the
+//! compliant frame, intermediate supports or distributed masses need. The 3-PRR's optional
+//! compliant base ([`crate::Prr3Mesh::guide_section`]: each guide a beam from `A_i` to the
+//! slider `B_i`) equals the virtual joint method with the guide's compliance (2.35) as a
+//! 6-dof spring at `B_i` (`tests/msa.rs`). The round-off of the
 //! condensation grows with the mesh (a short element's bending stiffness `12 E I / l^3`
 //! grows as `n^3`, the condensed result does not): on the whole 3-PRR, 3e-13 at 4 elements
 //! per beam, 1e-11 at 16, 3.4e-9 at 64 (observed).

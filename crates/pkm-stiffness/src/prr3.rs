@@ -48,6 +48,30 @@ pub struct Prr3StiffnessSpec {
     pub actuator: ActuatorStiffness,
 }
 
+/// How [`Prr3Stiffness::msa_structure_meshed`] refines the matrix structural analysis beyond
+/// the thesis' model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prr3Mesh {
+    /// Elements per beam (at least 1; [`FrameStructure::meshed_beam`]).
+    pub elements: usize,
+    /// A compliant base frame: `Some(section)` models each actuator's guide as a beam of this
+    /// section (and the model's material) from its base vertex `A_i`, clamped to the ground,
+    /// to the slider `B_i`, meshed like the other beams; `None` (the thesis) clamps the
+    /// guide at `B_i`.
+    pub guide_section: Option<CrossSection>,
+}
+
+impl Prr3Mesh {
+    /// `elements` elements per beam on a rigid base.
+    #[must_use]
+    pub fn rigid_base(elements: usize) -> Self {
+        Self {
+            elements,
+            guide_section: None,
+        }
+    }
+}
+
 /// Compliances of the model, computed once at construction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Constants {
@@ -375,22 +399,26 @@ impl Prr3Stiffness {
     /// # Errors
     /// As [`Prr3Stiffness::stiffness`].
     pub fn msa_structure(&self, x: &Vector<3>, q: &Vector<3>) -> Result<(FrameStructure, NodeId)> {
-        self.msa_structure_meshed(x, q, 1)
+        self.msa_structure_meshed(x, q, Prr3Mesh::rigid_base(1))
     }
 
-    /// [`Prr3Stiffness::msa_structure`] with every beam meshed into `elements` elements
+    /// [`Prr3Stiffness::msa_structure`] with every beam meshed into `mesh.elements` elements
     /// ([`FrameStructure::meshed_beam`]): `36 (elements - 1)` more unknowns, the same
     /// condensed stiffness (the elements are exact for end loads). It scales the MSA to
     /// thousands of unknowns (the sparse path of [`FrameStructure::condensed_stiffness`]).
+    /// With [`Prr3Mesh::guide_section`], the guides are compliant beams from `A_i` to `B_i`
+    /// (`6 elements` more unknowns per leg).
     ///
     /// # Errors
-    /// As [`Prr3Stiffness::stiffness`]; [`StiffnessError::Parameter`] for `elements = 0`.
+    /// As [`Prr3Stiffness::stiffness`]; [`StiffnessError::Parameter`] for `elements = 0`,
+    /// or for a compliant guide of zero length (`rho_i = 0`).
     pub fn msa_structure_meshed(
         &self,
         x: &Vector<3>,
         q: &Vector<3>,
-        elements: usize,
+        mesh: Prr3Mesh,
     ) -> Result<(FrameStructure, NodeId)> {
+        let elements = mesh.elements;
         let legs = self.assembled_legs(x, q)?;
         let spec = &self.spec;
         let at = |p: Vector2<f64>| Vector3::new(p.x, p.y, 0.0);
@@ -398,7 +426,15 @@ impl Prr3Stiffness {
         let mut frame = FrameStructure::new();
         let platform = frame.free_node(Vector3::new(x[0], x[1], 0.0))?;
         for leg in &legs {
-            let mut slider = frame.ground(at(leg.b_point))?;
+            let mut slider = match mesh.guide_section {
+                None => frame.ground(at(leg.b_point))?,
+                Some(section) => {
+                    let root = frame.ground(at(leg.a_point))?;
+                    let tip = frame.free_node(at(leg.b_point))?;
+                    frame.meshed_beam(root, tip, elements, section, spec.material, Vector3::z())?;
+                    tip
+                }
+            };
             if let ActuatorStiffness::Spring { stiffness } = spec.actuator {
                 let axis = nalgebra::Unit::new_normalize(at(leg.a));
                 slider = frame.joint(slider, JointAxis::prismatic(axis), Some(stiffness))?;

@@ -5,7 +5,7 @@ use nalgebra::{Matrix3, Matrix6, Vector3};
 use pkm_kinematics::{Mechanism, ParameterError, Prr3, WorkingMode};
 use pkm_stiffness::six_vector::{ANGULAR, LINEAR};
 use pkm_stiffness::{
-    ActuatorStiffness, Beam, CrossSection, FrameStructure, Material, OrthoglideStiffness,
+    ActuatorStiffness, Beam, CrossSection, FrameStructure, Material, OrthoglideStiffness, Prr3Mesh,
     Prr3Stiffness, Prr3StiffnessSpec, SPARSE_FROM_DOF, Solver, StiffnessError,
 };
 use proptest::prelude::*;
@@ -144,7 +144,7 @@ proptest! {
         let q = q.unwrap();
         let (frame, platform) = model.msa_structure(&x, &q).unwrap();
         let one = both_solvers(&frame, platform);
-        let (meshed, platform) = model.msa_structure_meshed(&x, &q, elements).unwrap();
+        let (meshed, platform) = model.msa_structure_meshed(&x, &q, Prr3Mesh::rigid_base(elements)).unwrap();
         prop_assert_eq!(meshed.dof_count(), frame.dof_count() + 36 * (elements - 1));
         let k = both_solvers(&meshed, platform);
         // the condensation's round-off grows with the conditioning near singular poses
@@ -171,7 +171,9 @@ fn sparse_equals_dense_on_the_shipped_structures() {
         .robot()
         .inverse_kinematics(&x, WorkingMode(0))
         .unwrap();
-    let (frame, platform) = model.msa_structure_meshed(&x, &q, 16).unwrap();
+    let (frame, platform) = model
+        .msa_structure_meshed(&x, &q, Prr3Mesh::rigid_base(16))
+        .unwrap();
     assert!(frame.dof_count() >= SPARSE_FROM_DOF);
     let one = model.msa_structure(&x, &q).unwrap();
     let k = both_solvers(&frame, platform);
@@ -217,4 +219,68 @@ fn a_singular_structure_is_an_error_on_both_paths() {
             ..
         }))
     ));
+}
+
+/// The compliant base: each guide a beam from `A_i` (clamped) to the slider `B_i`. The MSA of
+/// it, in 1 and 4 elements per beam, equals the virtual joint method with the guide's tip
+/// compliance (2.35) as a 6-dof spring at `B_i` (an independent model of the same beams), and
+/// is softer than the rigid base in every direction (`K_rigid - K_base` positive
+/// semi-definite).
+#[test]
+fn compliant_guides_equal_the_vjm_with_a_guide_spring() {
+    let model = prr3();
+    let spec = *model.spec();
+    let guide = CrossSection::solid_circle(0.02).unwrap();
+    let x = Vector3::new(0.03, -0.02, 0.7);
+    let q = model
+        .robot()
+        .inverse_kinematics(&x, WorkingMode(0))
+        .unwrap();
+    let rails: Vec<f64> = spec
+        .robot
+        .legs(&x, &q)
+        .iter()
+        .map(|leg| (leg.b_point - leg.a_point).dot(&leg.a))
+        .collect();
+    // the guide beam runs along +a_i, as the chain's frame after the actuator does
+    assert!(rails.iter().all(|&rho| rho > 0.1), "{rails:?}");
+    let vjm = model.vjm_model(&x, &q).unwrap();
+    let legs = vjm
+        .legs()
+        .iter()
+        .zip(&rails)
+        .map(|(leg, &rho)| {
+            let mut chain = Vec::new();
+            for element in leg.elements() {
+                chain.push(*element);
+                if matches!(element, pkm_stiffness::LegElement::Actuated { .. }) {
+                    chain.push(pkm_stiffness::LegElement::Spring6 {
+                        compliance: Beam::new(rho, guide, spec.material).unwrap().compliance(),
+                    });
+                }
+            }
+            pkm_stiffness::Leg::new(chain).unwrap()
+        })
+        .collect();
+    let expected = pkm_stiffness::VjmModel::new(legs)
+        .unwrap()
+        .cartesian_stiffness()
+        .unwrap();
+    let rigid = model.stiffness(&x, &q).unwrap();
+    for elements in [1, 4] {
+        let mesh = Prr3Mesh {
+            elements,
+            guide_section: Some(guide),
+        };
+        let (frame, platform) = model.msa_structure_meshed(&x, &q, mesh).unwrap();
+        let k = both_solvers(&frame, platform);
+        assert!(
+            rel(&k, &expected) < 1e-6,
+            "{elements}: {:e}",
+            rel(&k, &expected)
+        );
+        let softening = (rigid - k).symmetric_eigenvalues();
+        assert!(softening.min() > -1e-9 * rigid.norm(), "{softening}");
+        assert!(softening.max() > 1e-3 * rigid.norm());
+    }
 }
