@@ -10,6 +10,7 @@ use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::section::CrossSection;
+use crate::six_vector::{ANGULAR, LINEAR};
 use crate::vjm::{JointAxis, Leg, LegElement, VjmModel, smallest_relative_eigenvalue};
 
 /// Stiffness of the actuated prismatic joints, `K_act` of eq. (2.34).
@@ -47,6 +48,30 @@ pub struct Prr3StiffnessSpec {
     pub actuator: ActuatorStiffness,
 }
 
+/// How [`Prr3Stiffness::msa_structure_meshed`] refines the matrix structural analysis beyond
+/// the thesis' model.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Prr3Mesh {
+    /// Elements per beam (at least 1; [`FrameStructure::meshed_beam`]).
+    pub elements: usize,
+    /// A compliant base frame: `Some(section)` models each actuator's guide as a beam of this
+    /// section (and the model's material) from its base vertex `A_i`, clamped to the ground,
+    /// to the slider `B_i`, meshed like the other beams; `None` (the thesis) clamps the
+    /// guide at `B_i`.
+    pub guide_section: Option<CrossSection>,
+}
+
+impl Prr3Mesh {
+    /// `elements` elements per beam on a rigid base.
+    #[must_use]
+    pub fn rigid_base(elements: usize) -> Self {
+        Self {
+            elements,
+            guide_section: None,
+        }
+    }
+}
+
 /// Compliances of the model, computed once at construction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Constants {
@@ -66,14 +91,10 @@ struct Constants {
     link_out_of_plane: Matrix3<f64>,
 }
 
-/// Rows/columns of the in-plane `(x, y, rot_z)` and out-of-plane `(z, rot_x, rot_y)` blocks of
-/// a 6-D twist or wrench.
-const IN_PLANE: [usize; 3] = [0, 1, 5];
-const OUT_OF_PLANE: [usize; 3] = [2, 3, 4];
-
 /// The out-of-plane block `(z, rot_x, rot_y)` of a 6x6 matrix.
 pub(crate) fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
-    Matrix3::from_fn(|r, s| c[(OUT_OF_PLANE[r], OUT_OF_PLANE[s])])
+    let idx = Prr3Stiffness::OUT_OF_PLANE;
+    Matrix3::from_fn(|r, s| c[(idx[r], idx[s])])
 }
 
 /// The 3-PRR stiffness model of fig. 2.5: per leg, an actuator spring `K_act`, a passive
@@ -83,7 +104,7 @@ pub(crate) fn out_of_plane_block(c: &Matrix6<f64>) -> Matrix3<f64> {
 ///
 /// The mechanism is planar but its stiffness is 6-D (sec. 2.5.3.3 needs `F_z`): the legs are
 /// spatial beams. Three ways compute the same 6x6 matrix `K` (base axes, at the platform
-/// centre `P`, ordered `(x, y, z, rot_x, rot_y, rot_z)`):
+/// centre `P`, ordered `(rot_x, rot_y, rot_z, x, y, z)` as in [`crate::six_vector`]):
 ///
 /// * [`Prr3Stiffness::stiffness`]: the fast path (about 0.8 us measured, no allocation). All beams lie
 ///   in the plane with a principal axis along its normal, so `K` splits into an in-plane block
@@ -135,6 +156,13 @@ impl From<Prr3Stiffness> for Prr3StiffnessSpec {
 }
 
 impl Prr3Stiffness {
+    /// Rows/columns of the in-plane block `(x, y, rot_z)` of a 6-D twist, wrench or matrix
+    /// ([`crate::six_vector`] order): the block the planar mechanism's own motion lives in.
+    pub const IN_PLANE: [usize; 3] = [LINEAR, LINEAR + 1, ANGULAR + 2];
+
+    /// Rows/columns of the out-of-plane block `(z, rot_x, rot_y)`, in the same order.
+    pub const OUT_OF_PLANE: [usize; 3] = [LINEAR + 2, ANGULAR, ANGULAR + 1];
+
     /// A model from its parameters.
     ///
     /// # Errors
@@ -215,7 +243,8 @@ impl Prr3Stiffness {
 
     /// The Cartesian stiffness matrix `K` (2.37) at the assembled configuration `(x, q)`
     /// (`x = (x_p, y_p, phi)` in m, m, rad; `q = rho` in m): 6x6, base axes, at `P`, ordered
-    /// `(x, y, z, rot_x, rot_y, rot_z)`, units N/m, N/rad, N m/rad. Allocation-free.
+    /// `(rot_x, rot_y, rot_z, x, y, z)` ([`crate::six_vector`]), units N m/rad, N/rad, N/m.
+    /// Allocation-free.
     ///
     /// # Errors
     /// [`StiffnessError::NonFinite`] for non-finite inputs, [`StiffnessError::NotAssembled`] if
@@ -223,7 +252,7 @@ impl Prr3Stiffness {
     pub fn stiffness(&self, x: &Vector<3>, q: &Vector<3>) -> Result<Matrix6<f64>> {
         let (k_in, k_out) = self.blocks(x, q)?;
         let mut k = Matrix6::zeros();
-        for (blocks, idx) in [(&k_in, IN_PLANE), (&k_out, OUT_OF_PLANE)] {
+        for (blocks, idx) in [(&k_in, Self::IN_PLANE), (&k_out, Self::OUT_OF_PLANE)] {
             for r in 0..3 {
                 for s in 0..3 {
                     k[(idx[r], idx[s])] = 0.5 * (blocks[(r, s)] + blocks[(s, r)]);
@@ -370,6 +399,26 @@ impl Prr3Stiffness {
     /// # Errors
     /// As [`Prr3Stiffness::stiffness`].
     pub fn msa_structure(&self, x: &Vector<3>, q: &Vector<3>) -> Result<(FrameStructure, NodeId)> {
+        self.msa_structure_meshed(x, q, Prr3Mesh::rigid_base(1))
+    }
+
+    /// [`Prr3Stiffness::msa_structure`] with every beam meshed into `mesh.elements` elements
+    /// ([`FrameStructure::meshed_beam`]): `36 (elements - 1)` more unknowns, the same
+    /// condensed stiffness (the elements are exact for end loads). It scales the MSA to
+    /// thousands of unknowns (the sparse path of [`FrameStructure::condensed_stiffness`]).
+    /// With [`Prr3Mesh::guide_section`], the guides are compliant beams from `A_i` to `B_i`
+    /// (`6 elements` more unknowns per leg).
+    ///
+    /// # Errors
+    /// As [`Prr3Stiffness::stiffness`]; [`StiffnessError::Parameter`] for `elements = 0`,
+    /// or for a compliant guide of zero length (`rho_i = 0`).
+    pub fn msa_structure_meshed(
+        &self,
+        x: &Vector<3>,
+        q: &Vector<3>,
+        mesh: Prr3Mesh,
+    ) -> Result<(FrameStructure, NodeId)> {
+        let elements = mesh.elements;
         let legs = self.assembled_legs(x, q)?;
         let spec = &self.spec;
         let at = |p: Vector2<f64>| Vector3::new(p.x, p.y, 0.0);
@@ -377,18 +426,34 @@ impl Prr3Stiffness {
         let mut frame = FrameStructure::new();
         let platform = frame.free_node(Vector3::new(x[0], x[1], 0.0))?;
         for leg in &legs {
-            let mut slider = frame.ground(at(leg.b_point))?;
+            let mut slider = match mesh.guide_section {
+                None => frame.ground(at(leg.b_point))?,
+                Some(section) => {
+                    let root = frame.ground(at(leg.a_point))?;
+                    let tip = frame.free_node(at(leg.b_point))?;
+                    frame.meshed_beam(root, tip, elements, section, spec.material, Vector3::z())?;
+                    tip
+                }
+            };
             if let ActuatorStiffness::Spring { stiffness } = spec.actuator {
                 let axis = nalgebra::Unit::new_normalize(at(leg.a));
                 slider = frame.joint(slider, JointAxis::prismatic(axis), Some(stiffness))?;
             }
             let foot = frame.joint(slider, JointAxis::revolute(z), None)?;
             let knee = frame.free_node(at(leg.c_point))?;
-            frame.beam(foot, knee, spec.leg_section, spec.material, Vector3::z())?;
+            frame.meshed_beam(
+                foot,
+                knee,
+                elements,
+                spec.leg_section,
+                spec.material,
+                Vector3::z(),
+            )?;
             let elbow = frame.joint(knee, JointAxis::revolute(z), None)?;
-            frame.beam(
+            frame.meshed_beam(
                 elbow,
                 platform,
+                elements,
                 spec.platform_section,
                 spec.material,
                 Vector3::z(),
