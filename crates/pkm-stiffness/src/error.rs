@@ -89,6 +89,35 @@ pub enum StiffnessError {
     /// The kinematics rejected the pose (unreachable, singular, non-finite, invalid mode).
     #[error(transparent)]
     Kinematics(#[from] KinematicsError),
+    /// A described mechanism asked for its stiffness lacks the elastic data of a body: a link
+    /// with extent (a non-zero `to_next`), a leg's part of the platform or a parallelogram's
+    /// long sides has neither a beam (a section) nor `rigid = true`.
+    #[error("leg {leg}, {}: {what} needs beams (a section) or rigid = true", joint_name(*joint))]
+    MissingSection {
+        /// Index of the leg (0-based).
+        leg: usize,
+        /// Index of the described joint whose body it is; `None` for the leg's platform link.
+        joint: Option<usize>,
+        /// Which body (e.g. `"link"`, `"parallelogram bars"`, `"platform link"`).
+        what: &'static str,
+    },
+    /// A described mechanism uses a body or a joint that the stiffness models of the chain do
+    /// not support (e.g. a spring on a parallelogram, a half of a parallelogram without any
+    /// elastic member).
+    #[error("leg {leg}, {}: {what}", joint_name(*joint))]
+    UnsupportedDescription {
+        /// Index of the leg (0-based).
+        leg: usize,
+        /// Index of the described joint; `None` for the leg as a whole or its platform link.
+        joint: Option<usize>,
+        /// What is not supported.
+        what: &'static str,
+    },
+}
+
+/// `joint j` or `platform link`, for the messages of the description errors.
+fn joint_name(joint: Option<usize>) -> String {
+    joint.map_or_else(|| "platform link".to_string(), |j| format!("joint {j}"))
 }
 
 /// Shorthand for results of this crate.

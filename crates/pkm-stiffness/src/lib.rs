@@ -8,6 +8,7 @@
 
 pub mod accuracy;
 pub mod beam;
+pub mod chain;
 pub mod error;
 pub mod frequency;
 pub mod material;
@@ -24,6 +25,7 @@ pub use accuracy::{
     stiffness_range,
 };
 pub use beam::Beam;
+pub use chain::ChainStiffness;
 pub use error::{Result, StiffnessError};
 pub use frequency::{NaturalModes, natural_frequencies};
 pub use material::{Material, MaterialSpec};

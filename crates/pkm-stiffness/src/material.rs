@@ -2,6 +2,7 @@
 
 use crate::error::{Result, StiffnessError};
 use pkm_kinematics::ParameterError;
+use pkm_kinematics::chain::MaterialProperties;
 use pkm_kinematics::{ensure_density, ensure_modulus};
 
 /// An isotropic linear-elastic material: Young modulus `E`, shear modulus `G` and density.
@@ -101,21 +102,13 @@ impl Material {
     /// by the thesis), so `G = 80.77 GPa`.
     #[must_use]
     pub fn steel() -> Self {
-        Self {
-            youngs_modulus: 210e9,
-            shear_modulus: 210e9 / 2.6,
-            density: 7850.0,
-        }
+        Self::from(MaterialProperties::STEEL)
     }
 
     /// A wrought aluminium alloy (6061-T6 class): `E = 69 GPa`, `nu = 0.33`, `2700 kg/m^3`.
     #[must_use]
     pub fn aluminium() -> Self {
-        Self {
-            youngs_modulus: 69e9,
-            shear_modulus: 69e9 / 2.66,
-            density: 2700.0,
-        }
+        Self::from(MaterialProperties::ALUMINIUM)
     }
 
     /// Young modulus `E` (Pa).
@@ -134,5 +127,17 @@ impl Material {
     #[must_use]
     pub fn density(&self) -> f64 {
         self.density
+    }
+}
+
+/// A material of a mechanism description (checked there: moduli and density in their
+/// domains), so that descriptions and this crate share one definition of steel and aluminium.
+impl From<MaterialProperties> for Material {
+    fn from(p: MaterialProperties) -> Self {
+        Self {
+            youngs_modulus: p.youngs_modulus,
+            shear_modulus: p.shear_modulus,
+            density: p.density,
+        }
     }
 }

@@ -154,7 +154,8 @@ pub struct JointDescription {
     /// coordinate (N/m or N m/rad); none: a rigid actuator, a free passive joint.
     #[cfg_attr(feature = "serde", serde(default))]
     pub stiffness: Option<Value>,
-    /// Distance between the two long sides of a parallelogram along its hinge axis (m).
+    /// Distance between the two long sides of a parallelogram along its small sides (m; see
+    /// [`link`](super::link) for their direction).
     #[cfg_attr(feature = "serde", serde(default))]
     pub width: Option<Value>,
     /// The body of each long side of a parallelogram (needs `width`).

@@ -11,9 +11,9 @@ use super::space::Twist;
 use crate::linalg::solve;
 use crate::mechanism::CoordinateKind;
 
-/// The motion of one coordinate, in the frame of its joint.
+/// The motion of one coordinate, in the frame of its joint (see [`Leg::motion`]).
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) enum Motion {
+pub enum Motion {
     /// Rotation `q` (rad) about the unit axis through the frame origin.
     Revolute(Vector3<f64>),
     /// Translation `q` (m) along the unit axis.
@@ -28,7 +28,9 @@ pub(crate) enum Motion {
 }
 
 impl Motion {
-    fn transform(&self, q: f64) -> Isometry3<f64> {
+    /// The rigid motion of the joint frame at the coordinate value `q` (rad or m).
+    #[must_use]
+    pub fn transform(&self, q: f64) -> Isometry3<f64> {
         match *self {
             Self::Revolute(axis) => Isometry3::from_parts(
                 Translation3::identity(),
@@ -183,6 +185,21 @@ impl Leg {
     #[must_use]
     pub fn actuated_coordinate(&self) -> usize {
         self.actuated
+    }
+
+    /// The motion of coordinate `k` in the frame of its joint (the frame before its motion of
+    /// [`Leg::frames`]); what the stiffness models of the chain build their joints from.
+    #[must_use]
+    pub fn motion(&self, k: usize) -> Motion {
+        self.coordinates[k].motion
+    }
+
+    /// The fixed placement, after the motion of coordinate `k`, of the next frame: the
+    /// joint's `to_next` after its last coordinate, the identity between the two coordinates
+    /// of a U or a C joint.
+    #[must_use]
+    pub fn placement_after(&self, k: usize) -> &Isometry3<f64> {
+        &self.coordinates[k].after
     }
 
     /// Index of the described joint that coordinate `k` belongs to.

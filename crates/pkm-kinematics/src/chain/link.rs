@@ -10,10 +10,14 @@
 //!   the frame in which the joint's `to_next` placement is written. A beam of the link runs by
 //!   default from the frame's origin to the next joint's origin (`to_next.position`).
 //! * The **bars of a parallelogram** (`Pa`) are its two long sides, at `-width/2` and
-//!   `+width/2` along the hinge axis from the joint's origin; bar `k`'s frame is the joint's
-//!   frame before its motion, shifted by `(k - 1/2) width` along the axis and turned by the
-//!   coordinate `q` about it, so that the bar runs from its origin along `bar`. The link of a
-//!   `Pa` joint is its far side, which translates.
+//!   `+width/2` from the joint's origin along its small sides, whose direction is
+//!   `s = axis x bar / |bar|` (in the parallelogram's plane, normal to the hinges, and normal
+//!   to the bars at `q = 0`); bar `k`'s frame is the joint's frame before its motion, shifted
+//!   by `(k - 1/2) width s` and turned by the coordinate `q` about the hinge axis, so that the
+//!   bar runs from its origin along `bar`. The link of a `Pa` joint is its far side, which
+//!   translates; the near side belongs to the link of the joint before. (The small sides'
+//!   halves, if elastic, are beams of those two links from the joint's origin, resp. the far
+//!   side's origin, to the corners `-+ (width/2) s`.)
 //! * A **leg's platform link** is the part of the platform that the leg's end carries (the
 //!   3-PRR's platform bars `C_i P`); its frame is the leg's end frame and a beam runs by
 //!   default from it to the platform origin.

@@ -86,7 +86,7 @@ pub use description::{
     AxisAngle, JointDescription, JointKind, LegDescription, MechanismDescription,
     OperationalDescription, OperationalSpace, Placement, Symmetry, Value, Vec3, zero3,
 };
-pub use leg::{Leg, LegCoordinates};
+pub use leg::{Leg, LegCoordinates, Motion};
 pub use link::{
     BeamDescription, Link, LinkBeam, LinkDescription, MaterialDescription, MaterialProperties,
     MaterialValues, ParallelogramBars, Section, SectionDescription,

@@ -21,8 +21,10 @@ fn rx(a: f64) -> UnitQuaternion<f64> {
 }
 
 impl OperationalSpace {
-    /// Pose of the platform frame in the base frame at the operational coordinates `x`.
-    pub(crate) fn pose(self, x: &[f64]) -> Isometry3<f64> {
+    /// Pose of the platform frame in the base frame at the operational coordinates `x` (as
+    /// many as the space has: 3 planar, 3 translational, 2 pointing, 6 for a pose).
+    #[must_use]
+    pub fn pose(self, x: &[f64]) -> Isometry3<f64> {
         let (position, rotation) = match self {
             Self::Planar => (Vector3::new(x[0], x[1], 0.0), rz(x[2])),
             Self::Translational => (Vector3::new(x[0], x[1], x[2]), UnitQuaternion::identity()),

@@ -1,0 +1,167 @@
+//! The stiffness of the described 3-PRR and Orthoglide (`examples/mechanisms/*_stiffness.toml`)
+//! equals the hand-written models `Prr3Stiffness` and `OrthoglideStiffness` (issue 15, item 4),
+//! and descriptions without sections are refused naming the body.
+
+use std::path::PathBuf;
+
+use nalgebra::{Matrix6, Vector3};
+use pkm_kinematics::chain::{ChainMechanism, ChainModel, MechanismDescription};
+use pkm_kinematics::{Mechanism, Prr3, WorkingMode};
+use pkm_stiffness::{
+    ActuatorStiffness, ChainStiffness, OrthoglideStiffness, Prr3Stiffness, Prr3StiffnessSpec,
+    StiffnessError, StiffnessModel,
+};
+use proptest::prelude::*;
+
+fn path(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../examples/mechanisms/{name}.toml"))
+}
+
+fn text(name: &str) -> String {
+    std::fs::read_to_string(path(name)).unwrap()
+}
+
+fn chain(text: &str) -> ChainStiffness<3> {
+    let model = ChainModel::new(MechanismDescription::from_toml_str(text).unwrap()).unwrap();
+    ChainStiffness::new(ChainMechanism::new(model).unwrap()).unwrap()
+}
+
+fn relative(a: &Matrix6<f64>, b: &Matrix6<f64>) -> f64 {
+    (a - b).norm() / b.norm()
+}
+
+/// The 3-PRR with actuators of stiffness `k` (N/m) in both models.
+fn prr3_with_actuators(k: f64) -> (ChainStiffness<3>, Prr3Stiffness) {
+    let description = text("prr3_stiffness").replace(
+        "actuated = true,",
+        &format!("actuated = true, stiffness = {k:e},"),
+    );
+    let hand =
+        Prr3Stiffness::thesis(Prr3::new(1.412, 0.319, 0.620).unwrap(), 0.026, 0.023).unwrap();
+    let hand = Prr3Stiffness::new(Prr3StiffnessSpec {
+        actuator: ActuatorStiffness::Spring { stiffness: k },
+        ..*hand.spec()
+    })
+    .unwrap();
+    (chain(&description), hand)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(pkm_kinematics::validation::property_cases(12)))]
+
+    /// Design I of Table 2.4 (`r_j = 26 mm`, `r_p = 23 mm`, steel, rigid actuators, as
+    /// `Prr3Stiffness::thesis`), and the same with actuator springs, in every working mode.
+    #[test]
+    fn prr3_chain_stiffness_is_the_hand_model(
+        px in -0.15..0.15f64, py in -0.15..0.15f64, phi in 0.8..1.2f64, k in 1e6..1e9f64,
+    ) {
+        let rigid = (
+            chain(&text("prr3_stiffness")),
+            Prr3Stiffness::thesis(Prr3::new(1.412, 0.319, 0.620).unwrap(), 0.026, 0.023).unwrap(),
+        );
+        let x = Vector3::new(px, py, phi);
+        let mut tested = 0;
+        for (chain, hand) in [rigid, prr3_with_actuators(k)] {
+            for mode in 0..8 {
+                let Ok(q) = hand.robot().inverse_kinematics(&x, WorkingMode(mode)) else {
+                    continue;
+                };
+                let expected = hand.stiffness(&x, &q).unwrap();
+                let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
+                prop_assert!(relative(&k_chain, &expected) < 1e-9,
+                    "mode {mode}: {}", relative(&k_chain, &expected));
+                tested += 1;
+            }
+        }
+        prop_assert!(tested > 0);
+    }
+
+    /// The assumed Orthoglide 3-axis (`OrthoglideStiffnessSpec::assumed_3axis`) in its cubic
+    /// workspace, in every working mode.
+    #[test]
+    fn orthoglide_chain_stiffness_is_the_hand_model(
+        p in proptest::collection::vec(-1.0..1.0f64, 3),
+    ) {
+        let hand = OrthoglideStiffness::assumed_3axis().unwrap();
+        let chain = chain(&text("orthoglide_stiffness"));
+        let cube = hand.robot().workspace();
+        let x = cube.centre() + Vector3::new(p[0], p[1], p[2]) * (0.5 * cube.edge());
+        for mode in 0..8 {
+            let q = hand.robot().inverse_kinematics(&x, WorkingMode(mode)).unwrap();
+            let expected = hand.stiffness(&x, &q).unwrap();
+            let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
+            prop_assert!(relative(&k_chain, &expected) < 1e-9,
+                "mode {mode}: {}", relative(&k_chain, &expected));
+        }
+    }
+}
+
+#[test]
+fn chain_and_hand_kinematics_agree_for_the_stiffness_descriptions() {
+    // the bodies and the shifted base of orthoglide_stiffness.toml leave the kinematics of
+    // orthoglide.toml: the chain's IK is the hand model's
+    let hand = OrthoglideStiffness::assumed_3axis().unwrap();
+    let chain = chain(&text("orthoglide_stiffness"));
+    let x = Vector3::new(0.02, -0.05, 0.03);
+    for mode in 0..8 {
+        let q = hand
+            .robot()
+            .inverse_kinematics(&x, WorkingMode(mode))
+            .unwrap();
+        let q_chain = chain
+            .robot()
+            .inverse_kinematics(&x, WorkingMode(mode))
+            .unwrap();
+        assert!((q - q_chain).norm() < 1e-9, "{q} vs {q_chain}");
+    }
+}
+
+#[test]
+fn a_link_without_section_is_refused_naming_leg_and_joint() {
+    let description = text("prr3_stiffness");
+    let start = description.find("      link = {").unwrap();
+    let end = start + description[start..].find("] } },").unwrap() + "] } },".len();
+    let stripped = format!(
+        "{} }},{}",
+        &description[..start].trim_end_matches(['\n', ' ']),
+        &description[end..]
+    );
+    let model = ChainModel::new(MechanismDescription::from_toml_str(&stripped).unwrap()).unwrap();
+    let error = ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).unwrap_err();
+    assert_eq!(
+        error,
+        StiffnessError::MissingSection {
+            leg: 0,
+            joint: Some(1),
+            what: "link"
+        }
+    );
+    // rigid = true is accepted in its place (the bar is then rigid)
+    let rigid = stripped.replace(
+        "to_next = { position = [\"L\", 0, 0] }, },",
+        "to_next = { position = [\"L\", 0, 0] }, link = { rigid = true } },",
+    );
+    assert_ne!(rigid, stripped);
+    let model = ChainModel::new(MechanismDescription::from_toml_str(&rigid).unwrap()).unwrap();
+    assert!(ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).is_ok());
+}
+
+#[test]
+fn a_platform_link_without_section_is_refused() {
+    let description = text("prr3_stiffness");
+    let line = description
+        .lines()
+        .find(|l| l.starts_with("platform_link"))
+        .unwrap();
+    let stripped = description.replace(line, "");
+    let model = ChainModel::new(MechanismDescription::from_toml_str(&stripped).unwrap()).unwrap();
+    let error = ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).unwrap_err();
+    assert_eq!(
+        error,
+        StiffnessError::MissingSection {
+            leg: 0,
+            joint: None,
+            what: "platform link"
+        }
+    );
+}
