@@ -17,6 +17,7 @@ pub mod orthoglide;
 pub mod prr3;
 pub mod section;
 pub mod six_vector;
+pub mod validation;
 pub mod vjm;
 
 pub use nalgebra as na;

@@ -1,0 +1,107 @@
+//! The VJM-against-MSA contract check (issue 15, item 5): it passes for every shipped
+//! description with sections, and fails on deliberately broken models (a beam with the wrong
+//! section in one path, a wrong actuator spring in the other).
+
+use std::path::PathBuf;
+
+use pkm_kinematics::chain::{ChainMechanism, ChainModel, MechanismDescription};
+use pkm_stiffness::ChainStiffness;
+use pkm_stiffness::validation::{chain_vjm_against_msa, sample_configurations, vjm_against_msa};
+
+const SHIPPED: [&str; 3] = ["prr3_stiffness", "orthoglide_stiffness", "rrr3_stiffness"];
+
+fn text(name: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join(format!("../../examples/mechanisms/{name}.toml"));
+    std::fs::read_to_string(path).unwrap()
+}
+
+fn model(text: &str) -> ChainStiffness<3> {
+    let model = ChainModel::new(MechanismDescription::from_toml_str(text).unwrap()).unwrap();
+    ChainStiffness::new(ChainMechanism::new(model).unwrap()).unwrap()
+}
+
+fn cases() -> usize {
+    pkm_kinematics::validation::property_cases(12) as usize
+}
+
+#[test]
+fn vjm_equals_msa_for_every_shipped_description() {
+    for name in SHIPPED {
+        let stiffness = model(&text(name));
+        let configurations = sample_configurations(stiffness.robot(), cases(), 0.15, 21);
+        assert!(
+            configurations.len() >= cases() / 2,
+            "{name}: {}",
+            configurations.len()
+        );
+        let report = chain_vjm_against_msa(&stiffness, &configurations, 1e-9).unwrap();
+        assert!(report.passed(), "{name}: {report:?}");
+    }
+}
+
+/// `model` for the VJM, `broken` for the MSA: the check must fail.
+fn assert_detected(name: &str, good: &str, broken: &str) {
+    let (good, broken) = (model(good), model(broken));
+    let configurations = sample_configurations(good.robot(), cases(), 0.15, 5);
+    let length = good.robot().model().characteristic_length();
+    let report = vjm_against_msa(
+        &good,
+        |x, q| broken.msa_structure(x, q),
+        &configurations,
+        length,
+        1e-9,
+    )
+    .unwrap();
+    assert!(!report.passed(), "{name}: {report:?}");
+    assert!(
+        report.worst_relative_difference > 1e-4,
+        "{name}: {report:?}"
+    );
+    // and the other way round
+    let report = vjm_against_msa(
+        &broken,
+        |x, q| good.msa_structure(x, q),
+        &configurations,
+        length,
+        1e-9,
+    )
+    .unwrap();
+    assert!(!report.passed(), "{name}: {report:?}");
+}
+
+#[test]
+fn a_beam_with_the_wrong_section_in_one_path_is_detected() {
+    // the 3-PRR's bars 26 mm -> 25 mm
+    let good = text("prr3_stiffness");
+    let broken = good.replace("r_j = 0.026", "r_j = 0.025");
+    assert_ne!(good, broken);
+    assert_detected("3-PRR bar section", &good, &broken);
+    // the Orthoglide's small sides: 1 % more mass, a 0.5 % larger radius
+    let good = text("orthoglide_stiffness");
+    let broken = good.replace("m_side = 0.095", "m_side = 0.096");
+    assert_ne!(good, broken);
+    assert_detected("Orthoglide small sides", &good, &broken);
+}
+
+#[test]
+fn a_wrong_spring_in_one_path_is_detected() {
+    // the 3-RRR's actuators 2e4 -> 2.2e4 N m/rad
+    let good = text("rrr3_stiffness");
+    let broken = good.replace("k_a = 2.0e4", "k_a = 2.2e4");
+    assert_ne!(good, broken);
+    assert_detected("3-RRR actuator", &good, &broken);
+    // the Orthoglide's ball screw 12.5 mm -> 12 mm
+    let good = text("orthoglide_stiffness");
+    let broken = good.replace("r_bs = 0.0125", "r_bs = 0.012");
+    assert_ne!(good, broken);
+    assert_detected("Orthoglide actuator", &good, &broken);
+}
+
+#[test]
+fn a_report_without_configurations_does_not_pass() {
+    let stiffness = model(&text("prr3_stiffness"));
+    let report = chain_vjm_against_msa(&stiffness, &[], 1e-9).unwrap();
+    assert!(!report.passed());
+    assert!(chain_vjm_against_msa(&stiffness, &[], 0.0).is_err());
+}
