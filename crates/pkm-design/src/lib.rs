@@ -7,6 +7,7 @@
 )]
 
 pub mod collision;
+pub mod described;
 pub mod error;
 pub mod export;
 pub mod prr3;

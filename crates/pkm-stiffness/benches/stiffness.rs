@@ -2,14 +2,17 @@
 //! virtual joint method and matrix structural analysis on the same model, and the inverse
 //! kinematics as a baseline of what a design loop already pays per pose. The same for the
 //! Orthoglide 3-axis (closed form against MSA, with the inverse kinematics and kinematic
-//! Jacobian as the baseline a path-placement sample already pays).
+//! Jacobian as the baseline a path-placement sample already pays). And the stiffness of the
+//! described 3-PRR (`examples/mechanisms/prr3_stiffness.toml`, `ChainStiffness`) against the
+//! hand model's fast path and generic VJM, in the same run.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Vector3;
+use pkm_kinematics::chain::{ChainMechanism, MechanismDescription};
 use pkm_kinematics::{Mechanism, Prr3, WorkingMode};
 use pkm_stiffness::{
-    ActuatorStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
-    Prr3StiffnessSpec,
+    ActuatorStiffness, ChainStiffness, CrossSection, Material, OrthoglideStiffness, Prr3Stiffness,
+    Prr3StiffnessSpec, StiffnessModel,
 };
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -161,5 +164,65 @@ fn bench_orthoglide(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench, bench_orthoglide);
+/// The chain 3-PRR (design I, actuators of 1e8 N/m as in [`bench`]) against the hand model.
+fn bench_chain(c: &mut Criterion) {
+    let hand = Prr3Stiffness::new(Prr3StiffnessSpec {
+        robot: Prr3::new(1.412, 0.319, 0.620).expect("valid design"),
+        leg_section: CrossSection::solid_circle(0.026).expect("valid radius"),
+        platform_section: CrossSection::solid_circle(0.023).expect("valid radius"),
+        material: Material::steel(),
+        actuator: ActuatorStiffness::Spring { stiffness: 1e8 },
+    })
+    .expect("valid model");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/mechanisms/prr3_stiffness.toml"
+    );
+    let text = std::fs::read_to_string(path)
+        .expect("shipped description")
+        .replace("actuated = true,", "actuated = true, stiffness = 1e8,");
+    let description = MechanismDescription::from_toml_str(&text).expect("valid description");
+    let chain = ChainStiffness::new(
+        ChainMechanism::<3>::from_description(description).expect("valid mechanism"),
+    )
+    .expect("described sections");
+    let poses = poses(&hand);
+    let mut group = c.benchmark_group("prr3_chain_stiffness_one_pose");
+    let mut i = 0;
+    let mut next = || {
+        i = (i + 1) % poses.len();
+        poses[i]
+    };
+    group.bench_function("hand_fast_path", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(hand.stiffness(black_box(&x), black_box(&q)))
+        })
+    });
+    group.bench_function("hand_generic_vjm", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(hand.vjm_model(&x, &q).and_then(|m| m.cartesian_stiffness()))
+        })
+    });
+    group.bench_function("chain_vjm", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(chain.cartesian_stiffness(black_box(&x), black_box(&q)))
+        })
+    });
+    group.bench_function("chain_msa", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(
+                chain
+                    .msa_structure(&x, &q)
+                    .and_then(|(frame, platform)| frame.condensed_stiffness(platform)),
+            )
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench, bench_orthoglide, bench_chain);
 criterion_main!(benches);

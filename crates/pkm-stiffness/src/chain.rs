@@ -7,7 +7,7 @@
 //! elastic body and the actuators' stiffness, and [`ChainStiffness`] gives its Cartesian
 //! stiffness ([`StiffnessModel`]), hence the accuracy indices ([`crate::planar_stiffness`],
 //! [`crate::stiffness_range`]) and the natural frequencies ([`crate::natural_frequencies`]).
-//! The [`JointAxis`]/[`VjmLeg`] chain of [`crate::vjm`] stays the low-level building block
+//! The [`JointAxis`]/[`Leg`](crate::vjm::Leg) chain of [`crate::vjm`] stays the low-level building block
 //! that this module generates: nothing is entered twice.
 //!
 //! # The structure of a leg
