@@ -131,7 +131,10 @@ impl<const N: usize> DescribedFamily<N> {
             }
         }
         for p in &parameters {
-            if p.lower.partial_cmp(&p.upper).is_none_or(std::cmp::Ordering::is_gt) {
+            if p.lower
+                .partial_cmp(&p.upper)
+                .is_none_or(std::cmp::Ordering::is_gt)
+            {
                 return Err(DesignError::Parameter(pkm_kinematics::ParameterError {
                     name: "design parameter bounds",
                     value: p.lower,

@@ -41,7 +41,7 @@
 //! offsets as a [`FrameStructure`] with the parallelograms as loops, condensed on the platform
 //! origin; the two agree to round-off ([`crate::validation`]).
 
-use nalgebra::{Isometry3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3};
+use nalgebra::{Isometry3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 use pkm_kinematics::chain::{
     ChainMechanism, Leg as ChainLeg, LegCoordinates, Link, LinkBeam, Motion, Section,
 };
@@ -53,7 +53,9 @@ use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::section::{CrossSection, SectionShape};
-use crate::vjm::{JointAxis, Leg as VjmLeg, LegElement, VjmModel, smallest_relative_eigenvalue};
+use crate::vjm::{
+    JointAxis, Leg as VjmLeg, LegElement, VjmModel, smallest_relative_eigenvalue, spring_jacobian,
+};
 
 /// Relative tolerance (to the characteristic length) under which two points coincide and a
 /// link has no extent.
@@ -61,6 +63,12 @@ const COINCIDENT: f64 = 1e-12;
 /// Relative tolerance (to the characteristic length) of the loop closure of an assembled
 /// configuration.
 const ASSEMBLED: f64 = 1e-8;
+/// Relative residual under which a passive twist is taken as dependent on the previous ones
+/// in [`leg_stiffness`] (the square root of the rank tolerance `1e-10` of [`crate::vjm`] on
+/// squared norms).
+const DEPENDENT: f64 = 1e-5;
+/// Most passive twists [`leg_stiffness`] takes (more: the generic path).
+const MAX_PASSIVE: usize = 12;
 
 impl TryFrom<Section> for CrossSection {
     type Error = StiffnessError;
@@ -382,11 +390,112 @@ impl<const N: usize> ChainStiffness<N> {
 }
 
 impl<const N: usize> StiffnessModel<N> for ChainStiffness<N> {
-    /// The VJM stiffness (2.37) of [`ChainStiffness::vjm_model`], base axes, at the platform
-    /// origin.
+    /// The VJM stiffness (2.37) of the structure of [`ChainStiffness::vjm_model`], base axes,
+    /// at the platform origin, computed without building the model: per leg, with `S` the
+    /// compliance of its springs at the platform origin (2.33) and `J` its passive twists,
+    /// `K_i = S^-1 - S^-1 J (J^T S^-1 J)^-1 J^T S^-1`, the upper-left block of the inverse of
+    /// (2.33), by a Cholesky factor `S = L L^T` and an orthonormal basis `Q` of `L^-1 J`:
+    /// `K_i = L^-T (I - Q Q^T) L^-1`. Equal to the null-space form of [`crate::vjm`]
+    /// (tested); a leg whose `S` is singular (springs in fewer than six directions) takes
+    /// that generic path.
     fn cartesian_stiffness(&self, x: &Vector<N>, q: &Vector<N>) -> Result<Matrix6<f64>> {
-        self.vjm_model(x, q)?.cartesian_stiffness()
+        let (legs, origin) = self.structure(x, q)?;
+        legs.iter().try_fold(Matrix6::zeros(), |k, parts| {
+            let leg = match leg_stiffness(parts, &origin)? {
+                Some(leg) => leg,
+                None => vjm_leg(parts, &origin)?.cartesian_stiffness()?,
+            };
+            Ok(k + leg)
+        })
     }
+}
+
+/// A frame at `p` with base axes.
+fn at(p: &Vector3<f64>) -> Isometry3<f64> {
+    Isometry3::from_parts(Translation3::from(*p), UnitQuaternion::identity())
+}
+
+/// The stiffness (2.36) at `end` of the serial path `parts` by the block inverse of (2.33)
+/// (see [`ChainStiffness`]'s `cartesian_stiffness`), or `None` when its spring compliance is
+/// singular or it has more than [`MAX_PASSIVE`] passive twists.
+fn leg_stiffness(parts: &[Part], end: &Vector3<f64>) -> Result<Option<Matrix6<f64>>> {
+    let mut s = Matrix6::zeros();
+    let mut passive = [Vector6::zeros(); MAX_PASSIVE];
+    let mut count = 0;
+    for part in parts {
+        let twist = match part {
+            Part::Joint {
+                at: point,
+                axis,
+                stiffness,
+            } => {
+                let screw = axis.screw(&at(point), end);
+                match stiffness {
+                    Some(k) => {
+                        s += screw * screw.transpose() / *k;
+                        None
+                    }
+                    None => Some(screw),
+                }
+            }
+            Part::Beam(beam) => {
+                let j = spring_jacobian(&beam.tip_frame(), end);
+                s += j * beam.beam()?.compliance() * j.transpose();
+                None
+            }
+            Part::Parallelogram {
+                near,
+                far,
+                motion,
+                halves,
+            } => {
+                let mut k = Matrix6::zeros();
+                for half in halves.iter() {
+                    k += match leg_stiffness(half, far)? {
+                        Some(k) => k,
+                        None => vjm_leg(half, far)?.cartesian_stiffness()?,
+                    };
+                }
+                let slide = JointAxis::prismatic(*motion);
+                let c = reduced_compliance(&k, &slide.screw(&at(far), far))?;
+                let j = spring_jacobian(&at(far), end);
+                s += j * c * j.transpose();
+                Some(slide.screw(&at(near), end))
+            }
+        };
+        if let Some(twist) = twist {
+            let Some(slot) = passive.get_mut(count) else {
+                return Ok(None);
+            };
+            *slot = twist;
+            count += 1;
+        }
+    }
+    let s = 0.5 * (s + s.transpose());
+    let Some(chol) = s.cholesky() else {
+        return Ok(None);
+    };
+    let mut l_inv = Matrix6::identity();
+    chol.l().solve_lower_triangular_mut(&mut l_inv);
+    let mut basis = [Vector6::zeros(); 6];
+    let mut rank = 0;
+    let mut projector = Matrix6::zeros();
+    for screw in &passive[..count] {
+        let w0 = l_inv * screw;
+        let mut w = w0;
+        for q in &basis[..rank] {
+            w -= q * q.dot(&w);
+        }
+        let norm = w.norm();
+        if rank < 6 && norm > DEPENDENT * w0.norm() {
+            let q = w / norm;
+            projector += q * q.transpose();
+            basis[rank] = q;
+            rank += 1;
+        }
+    }
+    let k = l_inv.transpose() * (Matrix6::identity() - projector) * l_inv;
+    Ok(Some(0.5 * (k + k.transpose())))
 }
 
 /// The beams of `link` (frame `frame`) in series from the frame's origin to `next`, except
@@ -621,9 +730,6 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
         elements.push(LegElement::Fixed(frame.inv_mul(&target)));
         frame = target;
     };
-    let at = |p: &Vector3<f64>| {
-        Isometry3::from_parts(Translation3::from(*p), UnitQuaternion::identity())
-    };
     for part in parts {
         match part {
             Part::Joint {
@@ -684,7 +790,7 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
 
 /// `(K + beta t t^T)^-1` for the stiffness `K` of a loop singular along the unit twist `t`,
 /// `beta = |K|` (see the module documentation).
-fn reduced_compliance(k: &Matrix6<f64>, t: &nalgebra::Vector6<f64>) -> Result<Matrix6<f64>> {
+fn reduced_compliance(k: &Matrix6<f64>, t: &Vector6<f64>) -> Result<Matrix6<f64>> {
     let regular = k + k.norm() * t * t.transpose();
     let regular = 0.5 * (regular + regular.transpose());
     regular

@@ -387,7 +387,7 @@ fn constrained_wrench_basis(j_q: &Matrix6xX<f64>) -> DMatrix<f64> {
 
 /// Jacobian (6x6) of a 6-dof spring at `frame`: end-point twist `(omega; v)` per local
 /// deflection `(delta_theta; delta_p)`, `[[R, 0], [-[p_e - p]x R, R]]`.
-fn spring_jacobian(frame: &Isometry3<f64>, end: &Vector3<f64>) -> Matrix6<f64> {
+pub(crate) fn spring_jacobian(frame: &Isometry3<f64>, end: &Vector3<f64>) -> Matrix6<f64> {
     let r = frame.rotation.to_rotation_matrix().into_inner();
     let arm = end - frame.translation.vector;
     let mut j = Matrix6::zeros();

@@ -1,6 +1,7 @@
 //! The stiffness of the described 3-PRR and Orthoglide (`examples/mechanisms/*_stiffness.toml`)
 //! equals the hand-written models `Prr3Stiffness` and `OrthoglideStiffness` (issue 15, item 4),
-//! and descriptions without sections are refused naming the body.
+//! both as `cartesian_stiffness` (block inverse of 2.33) and as the generic VJM model
+//! (null-space form), and descriptions without sections are refused naming the body.
 
 use std::path::PathBuf;
 
@@ -70,6 +71,9 @@ proptest! {
                 let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
                 prop_assert!(relative(&k_chain, &expected) < 1e-9,
                     "mode {mode}: {}", relative(&k_chain, &expected));
+                let k_generic = chain.vjm_model(&x, &q).unwrap().cartesian_stiffness().unwrap();
+                prop_assert!(relative(&k_generic, &expected) < 1e-9,
+                    "generic VJM, mode {mode}: {}", relative(&k_generic, &expected));
                 tested += 1;
             }
         }
@@ -92,6 +96,9 @@ proptest! {
             let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
             prop_assert!(relative(&k_chain, &expected) < 1e-9,
                 "mode {mode}: {}", relative(&k_chain, &expected));
+            let k_generic = chain.vjm_model(&x, &q).unwrap().cartesian_stiffness().unwrap();
+            prop_assert!(relative(&k_generic, &expected) < 1e-9,
+                "generic VJM, mode {mode}: {}", relative(&k_generic, &expected));
         }
     }
 }

@@ -4,9 +4,10 @@
 
 use std::path::PathBuf;
 
+use pkm_kinematics::Vector;
 use pkm_kinematics::chain::{ChainMechanism, ChainModel, MechanismDescription};
-use pkm_stiffness::ChainStiffness;
 use pkm_stiffness::validation::{chain_vjm_against_msa, sample_configurations, vjm_against_msa};
+use pkm_stiffness::{ChainStiffness, StiffnessModel};
 
 const SHIPPED: [&str; 3] = ["prr3_stiffness", "orthoglide_stiffness", "rrr3_stiffness"];
 
@@ -37,6 +38,29 @@ fn vjm_equals_msa_for_every_shipped_description() {
         );
         let report = chain_vjm_against_msa(&stiffness, &configurations, 1e-9).unwrap();
         assert!(report.passed(), "{name}: {report:?}");
+        // the generic VJM model (null-space form of 2.33) agrees as well
+        let generic = vjm_against_msa(
+            &Generic(&stiffness),
+            |x, q| stiffness.msa_structure(x, q),
+            &configurations,
+            stiffness.robot().model().characteristic_length(),
+            1e-9,
+        )
+        .unwrap();
+        assert!(generic.passed(), "{name}, generic VJM: {generic:?}");
+    }
+}
+
+/// The generic VJM model of a chain, as a stiffness model.
+struct Generic<'a>(&'a ChainStiffness<3>);
+
+impl StiffnessModel<3> for Generic<'_> {
+    fn cartesian_stiffness(
+        &self,
+        x: &Vector<3>,
+        q: &Vector<3>,
+    ) -> pkm_stiffness::Result<nalgebra::Matrix6<f64>> {
+        self.0.vjm_model(x, q)?.cartesian_stiffness()
     }
 }
 
