@@ -205,10 +205,26 @@ fn bench_chain(c: &mut Criterion) {
             black_box(hand.vjm_model(&x, &q).and_then(|m| m.cartesian_stiffness()))
         })
     });
+    group.bench_function("chain_leg_coordinates", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(chain.robot().leg_coordinates(black_box(&x), black_box(&q)))
+        })
+    });
     group.bench_function("chain_vjm", |b| {
         b.iter(|| {
             let (x, q) = next();
             black_box(chain.cartesian_stiffness(black_box(&x), black_box(&q)))
+        })
+    });
+    group.bench_function("chain_generic_vjm", |b| {
+        b.iter(|| {
+            let (x, q) = next();
+            black_box(
+                chain
+                    .vjm_model(&x, &q)
+                    .and_then(|m| m.cartesian_stiffness()),
+            )
         })
     });
     group.bench_function("chain_msa", |b| {
