@@ -34,12 +34,19 @@
 //!   twist, `beta = |K_pa|`): the passive joint absorbs the `t` part, so any `beta > 0` gives
 //!   the same leg stiffness, equal to that of the loop. It is the loop that
 //!   [`crate::OrthoglideStiffness`] solves in closed form;
+//! * a final **spherical joint** is three free rotations about the base axes at its centre;
 //! * the leg's **platform link** (the part of the platform its end carries) is in series from
-//!   the leg's end to the platform origin like a link; the rest of the platform is rigid.
+//!   the leg's end to the platform origin like a link; without one, the platform body must say
+//!   `rigid = true` (`platform = { rigid = true }`) when the leg's end is away from the
+//!   platform origin. The platform is otherwise rigid (its own beams are not modelled).
 //!
 //! The MSA ([`ChainStiffness::msa_structure`]) assembles the same joints, beams and rigid
 //! offsets as a [`FrameStructure`] with the parallelograms as loops, condensed on the platform
-//! origin; the two agree to round-off ([`crate::validation`]).
+//! origin; the two agree to round-off ([`crate::validation`]). It needs a beam in every leg
+//! (and in each half of a parallelogram) to join the leg's two ends: a [`FrameStructure`]
+//! joins existing nodes only by a beam, so a leg whose only elastic member is a joint spring
+//! (a UPS leg with rigid links) has a VJM but no MSA
+//! ([`StiffnessError::UnsupportedDescription`]).
 
 use nalgebra::{Isometry3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 use pkm_kinematics::chain::{
@@ -322,9 +329,21 @@ impl<const N: usize> ChainStiffness<N> {
                 tol,
             )?);
         }
+        if leg.ends_in_spherical_joint() {
+            // a final S: three free rotations about the base axes at the leg's end
+            let centre = end.translation.vector;
+            for axis in [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()] {
+                parts.push(Part::Joint {
+                    at: centre,
+                    axis: JointAxis::revolute(axis),
+                    stiffness: None,
+                });
+            }
+        }
+        let rigid_platform = self.robot.model().platform_body().filter(|b| b.rigid);
         parts.extend(series_beams(
             (i, None),
-            leg.platform_link(),
+            leg.platform_link().or(rigid_platform),
             end,
             origin,
             &[],

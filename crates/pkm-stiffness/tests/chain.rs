@@ -172,3 +172,57 @@ fn a_platform_link_without_section_is_refused() {
         }
     );
 }
+
+/// A 6-UPS whose pistons end in a steel rod of 0.1 m (a beam) before the spherical joint, with
+/// actuators of 1e7 N/m.
+const UPS6: &str = r#"
+name = "6-UPS with rods"
+parameters = { Rb = 0.5, rp = 0.3, alpha = 0.2, beta = 0.8 }
+operational = { space = "pose", characteristic_length = "rp", home = [0, 0, 0.8, 0, 0, 0], search_radius = "rp" }
+platform = { rigid = true }
+[[legs]]
+base = { position = ["Rb*cos(-alpha)", "Rb*sin(-alpha)", 0] }
+platform = { position = ["rp*cos(-beta)", "rp*sin(-beta)", 0] }
+symmetry = { copies = 3, axis = [0, 0, 1], angle = "120deg" }
+joints = [
+    { kind = "U", axis = [1, 0, 0], second_axis = [0, 1, 0] },
+    { kind = "P", axis = [0, 0, 1], actuated = true, stiffness = 1e7, limits = [0.4, 1.2], to_next = { position = [0, 0, 0.1] },
+      link = { beams = [{ section = { shape = "circle", radius = 0.01 }, material = "steel" }] } },
+    { kind = "S" },
+]
+[[legs]]
+base = { position = ["Rb*cos(alpha)", "Rb*sin(alpha)", 0] }
+platform = { position = ["rp*cos(beta)", "rp*sin(beta)", 0] }
+symmetry = { copies = 3, axis = [0, 0, 1], angle = "120deg" }
+joints = [
+    { kind = "U", axis = [1, 0, 0], second_axis = [0, 1, 0] },
+    { kind = "P", axis = [0, 0, 1], actuated = true, stiffness = 1e7, limits = [0.4, 1.2], to_next = { position = [0, 0, 0.1] },
+      link = { beams = [{ section = { shape = "circle", radius = 0.01 }, material = "steel" }] } },
+    { kind = "S" },
+]
+"#;
+
+#[test]
+fn a_leg_ending_in_a_spherical_joint_transmits_one_force() {
+    let model = ChainModel::new(MechanismDescription::from_toml_str(UPS6).unwrap()).unwrap();
+    let stiffness = ChainStiffness::new(ChainMechanism::<6>::new(model).unwrap()).unwrap();
+    let x = pkm_kinematics::Vector::<6>::from_column_slice(&[0.02, -0.01, 0.85, 0.05, -0.03, 0.1]);
+    let q = stiffness
+        .robot()
+        .inverse_kinematics(&x, WorkingMode(0))
+        .unwrap();
+    let vjm = stiffness.vjm_model(&x, &q).unwrap();
+    for leg in vjm.legs() {
+        // U (2) and S (3) leave one wrench: the force along the leg, so K_i has rank 1
+        let eigen = leg.cartesian_stiffness().unwrap().symmetric_eigenvalues();
+        let largest = eigen.amax();
+        let significant = eigen.iter().filter(|v| v.abs() > 1e-9 * largest).count();
+        assert_eq!(significant, 1, "{eigen}");
+    }
+    // and the six legs hold the platform: the VJM equals the MSA
+    let k = stiffness.cartesian_stiffness(&x, &q).unwrap();
+    let (frame, platform) = stiffness.msa_structure(&x, &q).unwrap();
+    let k_msa = frame.condensed_stiffness(platform).unwrap();
+    assert!(relative(&k, &k_msa) < 1e-9, "{}", relative(&k, &k_msa));
+    assert!(k.cholesky().is_some());
+}
