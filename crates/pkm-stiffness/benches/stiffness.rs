@@ -34,16 +34,21 @@ fn poses(model: &Prr3Stiffness) -> Vec<(Vector3<f64>, Vector3<f64>)> {
     out
 }
 
-fn bench(c: &mut Criterion) {
-    // design I of Table 2.4, with a compliant actuator so that every spring of (2.34) is present
-    let model = Prr3Stiffness::new(Prr3StiffnessSpec {
+/// Design I of Table 2.4, with a compliant actuator (1e8 N/m) so that every spring of (2.34)
+/// is present.
+fn design_i() -> Prr3Stiffness {
+    Prr3Stiffness::new(Prr3StiffnessSpec {
         robot: Prr3::new(1.412, 0.319, 0.620).expect("valid design"),
         leg_section: CrossSection::solid_circle(0.026).expect("valid radius"),
         platform_section: CrossSection::solid_circle(0.023).expect("valid radius"),
         material: Material::steel(),
         actuator: ActuatorStiffness::Spring { stiffness: 1e8 },
     })
-    .expect("valid model");
+    .expect("valid model")
+}
+
+fn bench(c: &mut Criterion) {
+    let model = design_i();
     let poses = poses(&model);
     let mut group = c.benchmark_group("prr3_stiffness_one_pose");
     let mut i = 0;
@@ -166,14 +171,7 @@ fn bench_orthoglide(c: &mut Criterion) {
 
 /// The chain 3-PRR (design I, actuators of 1e8 N/m as in [`bench`]) against the hand model.
 fn bench_chain(c: &mut Criterion) {
-    let hand = Prr3Stiffness::new(Prr3StiffnessSpec {
-        robot: Prr3::new(1.412, 0.319, 0.620).expect("valid design"),
-        leg_section: CrossSection::solid_circle(0.026).expect("valid radius"),
-        platform_section: CrossSection::solid_circle(0.023).expect("valid radius"),
-        material: Material::steel(),
-        actuator: ActuatorStiffness::Spring { stiffness: 1e8 },
-    })
-    .expect("valid model");
+    let hand = design_i();
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../examples/mechanisms/prr3_stiffness.toml"

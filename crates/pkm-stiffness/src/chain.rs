@@ -468,15 +468,12 @@ fn leg_stiffness(parts: &[Part], end: &Vector3<f64>) -> Result<Option<Matrix6<f6
                 motion,
                 halves,
             } => {
-                let mut k = Matrix6::zeros();
-                for half in halves.iter() {
-                    k += match leg_stiffness(half, far)? {
-                        Some(k) => k,
-                        None => vjm_leg(half, far)?.cartesian_stiffness()?,
-                    };
-                }
-                let slide = JointAxis::prismatic(*motion);
-                let c = reduced_compliance(&k, &slide.screw(&at(far), far))?;
+                let (slide, c) = loop_spring(halves, far, motion, |half| {
+                    match leg_stiffness(half, far)? {
+                        Some(k) => Ok(k),
+                        None => vjm_leg(half, far)?.cartesian_stiffness(),
+                    }
+                })?;
                 let j = spring_jacobian(&at(far), end);
                 s += j * c * j.transpose();
                 Some(slide.screw(&at(near), end))
@@ -780,26 +777,17 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
                 motion,
                 halves,
             } => {
-                let k = VjmModel::new(
-                    halves
-                        .iter()
-                        .map(|half| vjm_leg(half, far))
-                        .collect::<Result<Vec<_>>>()?,
-                )?
-                .cartesian_stiffness()?;
-                let slide = JointAxis::prismatic(*motion);
+                // each half a VJM leg ending at the far side (2.36), as in VjmModel (2.37)
+                let (slide, compliance) = loop_spring(halves, far, motion, |half| {
+                    vjm_leg(half, far)?.cartesian_stiffness()
+                })?;
                 go(&mut elements, at(near));
                 elements.push(LegElement::Passive {
                     joint: slide,
                     value: 0.0,
                 });
                 go(&mut elements, at(far));
-                elements.push(LegElement::Spring6 {
-                    compliance: reduced_compliance(
-                        &k,
-                        &slide.screw(&Isometry3::identity(), &Vector3::zeros()),
-                    )?,
-                });
+                elements.push(LegElement::Spring6 { compliance });
             }
         }
     }
@@ -807,22 +795,32 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
     VjmLeg::new(elements)
 }
 
-/// `(K + beta t t^T)^-1` for the stiffness `K` of a loop singular along the unit twist `t`,
-/// `beta = |K|` (see the module documentation).
-fn reduced_compliance(k: &Matrix6<f64>, t: &Vector6<f64>) -> Result<Matrix6<f64>> {
+/// The reduction of a parallelogram (see the module documentation): the passive translation
+/// along `motion` and the compliance `(K + beta t t^T)^-1` at the far side `far` (base axes),
+/// `K` the sum of the stiffnesses `half_stiffness` gives its two halves at `far`, `t` the unit
+/// twist of the translation, `beta = |K|`.
+fn loop_spring(
+    halves: &[Vec<Part>; 2],
+    far: &Vector3<f64>,
+    motion: &Unit<Vector3<f64>>,
+    half_stiffness: impl Fn(&[Part]) -> Result<Matrix6<f64>>,
+) -> Result<(JointAxis, Matrix6<f64>)> {
+    let k = half_stiffness(&halves[0])? + half_stiffness(&halves[1])?;
+    let slide = JointAxis::prismatic(*motion);
+    let t: Vector6<f64> = slide.screw(&at(far), far);
     let regular = k + k.norm() * t * t.transpose();
     let regular = 0.5 * (regular + regular.transpose());
-    regular
-        .cholesky()
-        .map(|c| c.inverse())
-        .ok_or_else(|| StiffnessError::NotPositiveDefinite {
+    let compliance = regular.cholesky().map(|c| c.inverse()).ok_or_else(|| {
+        StiffnessError::NotPositiveDefinite {
             what: "parallelogram stiffness",
             smallest: smallest_relative_eigenvalue(&nalgebra::DMatrix::from_column_slice(
                 6,
                 6,
                 regular.as_slice(),
             )),
-        })
+        }
+    })?;
+    Ok((slide, compliance))
 }
 
 /// Why a path could not be assembled.

@@ -22,9 +22,14 @@ fn text(name: &str) -> String {
     std::fs::read_to_string(path(name)).unwrap()
 }
 
-fn chain(text: &str) -> ChainStiffness<3> {
+/// The stiffness model of the description `text` (which must be a valid mechanism).
+fn try_chain(text: &str) -> pkm_stiffness::Result<ChainStiffness<3>> {
     let model = ChainModel::new(MechanismDescription::from_toml_str(text).unwrap()).unwrap();
-    ChainStiffness::new(ChainMechanism::new(model).unwrap()).unwrap()
+    ChainStiffness::new(ChainMechanism::new(model).unwrap())
+}
+
+fn chain(text: &str) -> ChainStiffness<3> {
+    try_chain(text).unwrap()
 }
 
 fn relative(a: &Matrix6<f64>, b: &Matrix6<f64>) -> f64 {
@@ -47,6 +52,28 @@ fn prr3_with_actuators(k: f64) -> (ChainStiffness<3>, Prr3Stiffness) {
     (chain(&description), hand)
 }
 
+/// The chain's stiffness at `(x, q)`, as `cartesian_stiffness` and as the generic VJM model,
+/// equals `expected` to 1e-9 relative.
+fn assert_chain_is(
+    chain: &ChainStiffness<3>,
+    x: &Vector3<f64>,
+    q: &Vector3<f64>,
+    expected: &Matrix6<f64>,
+    mode: u32,
+) -> Result<(), TestCaseError> {
+    let fast = chain.cartesian_stiffness(x, q).unwrap();
+    let generic = chain
+        .vjm_model(x, q)
+        .unwrap()
+        .cartesian_stiffness()
+        .unwrap();
+    for (what, k) in [("cartesian_stiffness", fast), ("generic VJM", generic)] {
+        let error = relative(&k, expected);
+        prop_assert!(error < 1e-9, "{what}, mode {mode}: {error}");
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(pkm_kinematics::validation::property_cases(12)))]
 
@@ -67,13 +94,7 @@ proptest! {
                 let Ok(q) = hand.robot().inverse_kinematics(&x, WorkingMode(mode)) else {
                     continue;
                 };
-                let expected = hand.stiffness(&x, &q).unwrap();
-                let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
-                prop_assert!(relative(&k_chain, &expected) < 1e-9,
-                    "mode {mode}: {}", relative(&k_chain, &expected));
-                let k_generic = chain.vjm_model(&x, &q).unwrap().cartesian_stiffness().unwrap();
-                prop_assert!(relative(&k_generic, &expected) < 1e-9,
-                    "generic VJM, mode {mode}: {}", relative(&k_generic, &expected));
+                assert_chain_is(&chain, &x, &q, &hand.stiffness(&x, &q).unwrap(), mode)?;
                 tested += 1;
             }
         }
@@ -92,13 +113,7 @@ proptest! {
         let x = cube.centre() + Vector3::new(p[0], p[1], p[2]) * (0.5 * cube.edge());
         for mode in 0..8 {
             let q = hand.robot().inverse_kinematics(&x, WorkingMode(mode)).unwrap();
-            let expected = hand.stiffness(&x, &q).unwrap();
-            let k_chain = chain.cartesian_stiffness(&x, &q).unwrap();
-            prop_assert!(relative(&k_chain, &expected) < 1e-9,
-                "mode {mode}: {}", relative(&k_chain, &expected));
-            let k_generic = chain.vjm_model(&x, &q).unwrap().cartesian_stiffness().unwrap();
-            prop_assert!(relative(&k_generic, &expected) < 1e-9,
-                "generic VJM, mode {mode}: {}", relative(&k_generic, &expected));
+            assert_chain_is(&chain, &x, &q, &hand.stiffness(&x, &q).unwrap(), mode)?;
         }
     }
 }
@@ -133,10 +148,8 @@ fn a_link_without_section_is_refused_naming_leg_and_joint() {
         &description[..start].trim_end_matches(['\n', ' ']),
         &description[end..]
     );
-    let model = ChainModel::new(MechanismDescription::from_toml_str(&stripped).unwrap()).unwrap();
-    let error = ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).unwrap_err();
     assert_eq!(
-        error,
+        try_chain(&stripped).unwrap_err(),
         StiffnessError::MissingSection {
             leg: 0,
             joint: Some(1),
@@ -149,8 +162,7 @@ fn a_link_without_section_is_refused_naming_leg_and_joint() {
         "to_next = { position = [\"L\", 0, 0] }, link = { rigid = true } },",
     );
     assert_ne!(rigid, stripped);
-    let model = ChainModel::new(MechanismDescription::from_toml_str(&rigid).unwrap()).unwrap();
-    assert!(ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).is_ok());
+    assert!(try_chain(&rigid).is_ok());
 }
 
 #[test]
@@ -161,10 +173,8 @@ fn a_platform_link_without_section_is_refused() {
         .find(|l| l.starts_with("platform_link"))
         .unwrap();
     let stripped = description.replace(line, "");
-    let model = ChainModel::new(MechanismDescription::from_toml_str(&stripped).unwrap()).unwrap();
-    let error = ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).unwrap_err();
     assert_eq!(
-        error,
+        try_chain(&stripped).unwrap_err(),
         StiffnessError::MissingSection {
             leg: 0,
             joint: None,
@@ -174,37 +184,39 @@ fn a_platform_link_without_section_is_refused() {
 }
 
 /// A 6-UPS whose pistons end in a steel rod of 0.1 m (a beam) before the spherical joint, with
-/// actuators of 1e7 N/m.
-const UPS6: &str = r#"
+/// actuators of 1e7 N/m: its two legs of each pair at the angles `-+alpha` on the base and
+/// `-+beta` on the platform.
+fn ups6() -> String {
+    let leg = |sign: &str| {
+        format!(
+            r#"
+[[legs]]
+base = {{ position = ["Rb*cos({sign}alpha)", "Rb*sin({sign}alpha)", 0] }}
+platform = {{ position = ["rp*cos({sign}beta)", "rp*sin({sign}beta)", 0] }}
+symmetry = {{ copies = 3, axis = [0, 0, 1], angle = "120deg" }}
+joints = [
+    {{ kind = "U", axis = [1, 0, 0], second_axis = [0, 1, 0] }},
+    {{ kind = "P", axis = [0, 0, 1], actuated = true, stiffness = 1e7, limits = [0.4, 1.2], to_next = {{ position = [0, 0, 0.1] }},
+      link = {{ beams = [{{ section = {{ shape = "circle", radius = 0.01 }}, material = "steel" }}] }} }},
+    {{ kind = "S" }},
+]"#
+        )
+    };
+    format!(
+        r#"
 name = "6-UPS with rods"
-parameters = { Rb = 0.5, rp = 0.3, alpha = 0.2, beta = 0.8 }
-operational = { space = "pose", characteristic_length = "rp", home = [0, 0, 0.8, 0, 0, 0], search_radius = "rp" }
-platform = { rigid = true }
-[[legs]]
-base = { position = ["Rb*cos(-alpha)", "Rb*sin(-alpha)", 0] }
-platform = { position = ["rp*cos(-beta)", "rp*sin(-beta)", 0] }
-symmetry = { copies = 3, axis = [0, 0, 1], angle = "120deg" }
-joints = [
-    { kind = "U", axis = [1, 0, 0], second_axis = [0, 1, 0] },
-    { kind = "P", axis = [0, 0, 1], actuated = true, stiffness = 1e7, limits = [0.4, 1.2], to_next = { position = [0, 0, 0.1] },
-      link = { beams = [{ section = { shape = "circle", radius = 0.01 }, material = "steel" }] } },
-    { kind = "S" },
-]
-[[legs]]
-base = { position = ["Rb*cos(alpha)", "Rb*sin(alpha)", 0] }
-platform = { position = ["rp*cos(beta)", "rp*sin(beta)", 0] }
-symmetry = { copies = 3, axis = [0, 0, 1], angle = "120deg" }
-joints = [
-    { kind = "U", axis = [1, 0, 0], second_axis = [0, 1, 0] },
-    { kind = "P", axis = [0, 0, 1], actuated = true, stiffness = 1e7, limits = [0.4, 1.2], to_next = { position = [0, 0, 0.1] },
-      link = { beams = [{ section = { shape = "circle", radius = 0.01 }, material = "steel" }] } },
-    { kind = "S" },
-]
-"#;
+parameters = {{ Rb = 0.5, rp = 0.3, alpha = 0.2, beta = 0.8 }}
+operational = {{ space = "pose", characteristic_length = "rp", home = [0, 0, 0.8, 0, 0, 0], search_radius = "rp" }}
+platform = {{ rigid = true }}
+{}{}"#,
+        leg("-"),
+        leg("")
+    )
+}
 
 #[test]
 fn a_leg_ending_in_a_spherical_joint_transmits_one_force() {
-    let model = ChainModel::new(MechanismDescription::from_toml_str(UPS6).unwrap()).unwrap();
+    let model = ChainModel::new(MechanismDescription::from_toml_str(&ups6()).unwrap()).unwrap();
     let stiffness = ChainStiffness::new(ChainMechanism::<6>::new(model).unwrap()).unwrap();
     let x = pkm_kinematics::Vector::<6>::from_column_slice(&[0.02, -0.01, 0.85, 0.05, -0.03, 0.1]);
     let q = stiffness

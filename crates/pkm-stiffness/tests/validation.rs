@@ -64,62 +64,46 @@ impl StiffnessModel<3> for Generic<'_> {
     }
 }
 
-/// `model` for the VJM, `broken` for the MSA: the check must fail.
-fn assert_detected(name: &str, good: &str, broken: &str) {
-    let (good, broken) = (model(good), model(broken));
+/// The shipped description `file` for the VJM and the same with `from` replaced by `to` for
+/// the MSA, and the other way round: the check must fail.
+fn assert_detected(file: &str, from: &str, to: &str) {
+    let text = text(file);
+    let broken = text.replace(from, to);
+    assert_ne!(text, broken, "{from}");
+    let (good, broken) = (model(&text), model(&broken));
     let configurations = sample_configurations(good.robot(), cases(), 0.15, 5);
     let length = good.robot().model().characteristic_length();
-    let report = vjm_against_msa(
-        &good,
-        |x, q| broken.msa_structure(x, q),
-        &configurations,
-        length,
-        1e-9,
-    )
-    .unwrap();
-    assert!(!report.passed(), "{name}: {report:?}");
-    assert!(
-        report.worst_relative_difference > 1e-4,
-        "{name}: {report:?}"
-    );
-    // and the other way round
-    let report = vjm_against_msa(
-        &broken,
-        |x, q| good.msa_structure(x, q),
-        &configurations,
-        length,
-        1e-9,
-    )
-    .unwrap();
-    assert!(!report.passed(), "{name}: {report:?}");
+    for (vjm, msa) in [(&good, &broken), (&broken, &good)] {
+        let report = vjm_against_msa(
+            vjm,
+            |x, q| msa.msa_structure(x, q),
+            &configurations,
+            length,
+            1e-9,
+        )
+        .unwrap();
+        assert!(!report.passed(), "{file}, {to}: {report:?}");
+        assert!(
+            report.worst_relative_difference > 1e-4,
+            "{file}, {to}: {report:?}"
+        );
+    }
 }
 
 #[test]
 fn a_beam_with_the_wrong_section_in_one_path_is_detected() {
     // the 3-PRR's bars 26 mm -> 25 mm
-    let good = text("prr3_stiffness");
-    let broken = good.replace("r_j = 0.026", "r_j = 0.025");
-    assert_ne!(good, broken);
-    assert_detected("3-PRR bar section", &good, &broken);
+    assert_detected("prr3_stiffness", "r_j = 0.026", "r_j = 0.025");
     // the Orthoglide's small sides: 1 % more mass, a 0.5 % larger radius
-    let good = text("orthoglide_stiffness");
-    let broken = good.replace("m_side = 0.095", "m_side = 0.096");
-    assert_ne!(good, broken);
-    assert_detected("Orthoglide small sides", &good, &broken);
+    assert_detected("orthoglide_stiffness", "m_side = 0.095", "m_side = 0.096");
 }
 
 #[test]
 fn a_wrong_spring_in_one_path_is_detected() {
     // the 3-RRR's actuators 2e4 -> 2.2e4 N m/rad
-    let good = text("rrr3_stiffness");
-    let broken = good.replace("k_a = 2.0e4", "k_a = 2.2e4");
-    assert_ne!(good, broken);
-    assert_detected("3-RRR actuator", &good, &broken);
+    assert_detected("rrr3_stiffness", "k_a = 2.0e4", "k_a = 2.2e4");
     // the Orthoglide's ball screw 12.5 mm -> 12 mm
-    let good = text("orthoglide_stiffness");
-    let broken = good.replace("r_bs = 0.0125", "r_bs = 0.012");
-    assert_ne!(good, broken);
-    assert_detected("Orthoglide actuator", &good, &broken);
+    assert_detected("orthoglide_stiffness", "r_bs = 0.0125", "r_bs = 0.012");
 }
 
 #[test]
