@@ -265,6 +265,9 @@ description_checks!(linear_delta, "linear_delta", 3, 0.2, 8);
 description_checks!(gough_stewart, "gough_stewart", 6, 0.1, 1);
 description_checks!(upu3, "upu3", 3, 0.2, 1);
 description_checks!(wrist, "wrist", 2, 1.0, 4);
+description_checks!(prr3_stiffness, "prr3_stiffness", 3, 0.3, 8);
+description_checks!(orthoglide_stiffness, "orthoglide_stiffness", 3, 0.3, 1);
+description_checks!(rrr3_stiffness, "rrr3_stiffness", 3, 0.2, 8);
 
 /// The model of `file` with the named parameters set.
 fn with(file: &str, values: &[(&str, f64)]) -> ChainModel {
@@ -314,14 +317,17 @@ proptest! {
 
 /// The descriptions checked above: every file of `examples/mechanisms/` (a new file without
 /// its `description_checks!` line fails here).
-const CHECKED: [&str; 9] = [
+const CHECKED: [&str; 12] = [
     "delta",
     "gough_stewart",
     "linear_delta",
     "orthoglide",
+    "orthoglide_stiffness",
     "prr3",
+    "prr3_stiffness",
     "rpr3",
     "rrr3",
+    "rrr3_stiffness",
     "upu3",
     "wrist",
 ];

@@ -557,7 +557,7 @@ fn beam_part(beam: &LinkBeam, frame: &Isometry3<f64>) -> Result<BeamPart> {
         to: frame.transform_point(&beam.to.into()).coords,
         section_y: frame.rotation * beam.section_y,
         section: CrossSection::try_from(beam.section)?,
-        material: Material::from(beam.material),
+        material: Material::try_from(beam.material)?,
     })
 }
 

@@ -102,13 +102,13 @@ impl Material {
     /// by the thesis), so `G = 80.77 GPa`.
     #[must_use]
     pub fn steel() -> Self {
-        Self::from(MaterialProperties::STEEL)
+        Self::from_constant(MaterialProperties::STEEL)
     }
 
     /// A wrought aluminium alloy (6061-T6 class): `E = 69 GPa`, `nu = 0.33`, `2700 kg/m^3`.
     #[must_use]
     pub fn aluminium() -> Self {
-        Self::from(MaterialProperties::ALUMINIUM)
+        Self::from_constant(MaterialProperties::ALUMINIUM)
     }
 
     /// Young modulus `E` (Pa).
@@ -130,14 +130,25 @@ impl Material {
     }
 }
 
-/// A material of a mechanism description (checked there: moduli and density in their
-/// domains), so that descriptions and this crate share one definition of steel and aluminium.
-impl From<MaterialProperties> for Material {
-    fn from(p: MaterialProperties) -> Self {
+impl Material {
+    /// The same numbers as a description's material, unchecked: for the constants
+    /// [`MaterialProperties::STEEL`] and [`MaterialProperties::ALUMINIUM`], so that descriptions
+    /// and this crate share one definition of steel and aluminium.
+    const fn from_constant(p: MaterialProperties) -> Self {
         Self {
             youngs_modulus: p.youngs_modulus,
             shear_modulus: p.shear_modulus,
             density: p.density,
         }
+    }
+}
+
+/// A material of a mechanism description (`pkm_kinematics::chain`), checked again here since
+/// its fields are public.
+impl TryFrom<MaterialProperties> for Material {
+    type Error = StiffnessError;
+
+    fn try_from(p: MaterialProperties) -> Result<Self> {
+        Self::with_shear_modulus(p.youngs_modulus, p.shear_modulus, p.density)
     }
 }

@@ -194,14 +194,6 @@ impl Leg {
         self.coordinates[k].motion
     }
 
-    /// The fixed placement, after the motion of coordinate `k`, of the next frame: the
-    /// joint's `to_next` after its last coordinate, the identity between the two coordinates
-    /// of a U or a C joint.
-    #[must_use]
-    pub fn placement_after(&self, k: usize) -> &Isometry3<f64> {
-        &self.coordinates[k].after
-    }
-
     /// Index of the described joint that coordinate `k` belongs to.
     #[must_use]
     pub fn joint_of(&self, k: usize) -> usize {
