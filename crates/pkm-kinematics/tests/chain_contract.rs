@@ -270,6 +270,10 @@ description_checks!(prr3_dynamics, "prr3_dynamics", 3, 0.3, 8);
 description_checks!(orthoglide_dynamics, "orthoglide_dynamics", 3, 0.3, 1);
 description_checks!(rrr3_dynamics, "rrr3_dynamics", 3, 0.2, 8);
 description_checks!(delta_dynamics, "delta_dynamics", 3, 0.2, 8);
+// the descriptions with sections (pkm-stiffness): their kinematics too
+description_checks!(prr3_stiffness, "prr3_stiffness", 3, 0.3, 8);
+description_checks!(orthoglide_stiffness, "orthoglide_stiffness", 3, 0.3, 1);
+description_checks!(rrr3_stiffness, "rrr3_stiffness", 3, 0.2, 8);
 
 /// The model of `file` with the named parameters set.
 fn with(file: &str, values: &[(&str, f64)]) -> ChainModel {
@@ -319,18 +323,21 @@ proptest! {
 
 /// The descriptions checked above: every file of `examples/mechanisms/` (a new file without
 /// its `description_checks!` line fails here).
-const CHECKED: [&str; 13] = [
+const CHECKED: [&str; 16] = [
     "delta",
     "delta_dynamics",
     "gough_stewart",
     "linear_delta",
     "orthoglide",
     "orthoglide_dynamics",
+    "orthoglide_stiffness",
     "prr3",
     "prr3_dynamics",
+    "prr3_stiffness",
     "rpr3",
     "rrr3",
     "rrr3_dynamics",
+    "rrr3_stiffness",
     "upu3",
     "wrist",
 ];

@@ -8,6 +8,7 @@
 
 pub mod accuracy;
 pub mod beam;
+pub mod chain;
 pub mod error;
 pub mod frequency;
 pub mod material;
@@ -16,6 +17,7 @@ pub mod orthoglide;
 pub mod prr3;
 pub mod section;
 pub mod six_vector;
+pub mod validation;
 pub mod vjm;
 
 pub use nalgebra as na;
@@ -25,6 +27,7 @@ pub use accuracy::{
     stiffness_range,
 };
 pub use beam::Beam;
+pub use chain::ChainStiffness;
 pub use error::{Result, StiffnessError};
 pub use frequency::{NaturalModes, natural_frequencies};
 pub use material::{Material, MaterialSpec};
