@@ -73,7 +73,7 @@ fn body_mass(link: &Link) -> Result<f64> {
 /// parallelogram, the legs' platform links and the platform body.
 ///
 /// # Errors
-/// As [`body_mass`].
+/// [`DesignError::Stiffness`] for a section out of the stiffness crate's domains.
 pub fn described_mass(model: &ChainModel) -> Result<f64> {
     let mut mass = model.platform_body().map_or(Ok(0.0), body_mass)?;
     for leg in model.legs() {
