@@ -73,8 +73,9 @@ impl Prr3Stiffness {
     }
 
     /// The 6x6 Cartesian stiffness matrices `K` (eq. 2.37) at every row of `poses`: `(K, ok)`
-    /// with `K` of shape `(n, 6, 6)`, at the platform centre `P`, base axes, ordered
-    /// `(x, y, z, rot_x, rot_y, rot_z)`; units N/m, N/rad, N m/rad.
+    /// with `K` of shape `(n, 6, 6)`, at the platform centre `P`, base axes, ordered angular
+    /// first as every 6-vector of pkm, `(rot_x, rot_y, rot_z, x, y, z)`; units N m/rad, N/rad,
+    /// N/m.
     #[pyo3(signature = (poses, mode = 0, strict = false))]
     fn stiffness<'py>(
         &self,

@@ -77,7 +77,8 @@ def test_inverse_condition_is_that_of_the_normalized_jacobian():
 
 
 def test_accuracy_indices_are_those_of_the_compliance_matrix():
-    # eq. (2.54): k_xy_min = 1 / sigma_max(C_xy), k_z = 1 / C_zz, k_phi_z = 1 / C_phiz,phiz
+    # eq. (2.54): k_xy_min = 1 / sigma_max(C_xy), k_z = 1 / C_zz, k_phi_z = 1 / C_phiz,phiz,
+    # with the rows and columns of K ordered (rot_x, rot_y, rot_z, x, y, z)
     model = pkm.Prr3Stiffness()
     poses = [[0.05, -0.02, 1.0], [0.0, 0.0, 0.7], [0.1, 0.05, 1.2]]
     k, ok = model.stiffness(poses)
@@ -85,9 +86,9 @@ def test_accuracy_indices_are_those_of_the_compliance_matrix():
     assert ok.all()
     np.testing.assert_allclose(k, np.transpose(k, (0, 2, 1)), rtol=1e-12, atol=1e-6)
     c = np.linalg.inv(k)
-    np.testing.assert_allclose(acc["k_xy_min"], 1 / np.linalg.eigvalsh(c[:, :2, :2])[:, -1], rtol=1e-9)
-    np.testing.assert_allclose(acc["k_z"], 1 / c[:, 2, 2], rtol=1e-9)
-    np.testing.assert_allclose(acc["k_phi_z"], 1 / c[:, 5, 5], rtol=1e-9)
+    np.testing.assert_allclose(acc["k_xy_min"], 1 / np.linalg.eigvalsh(c[:, 3:5, 3:5])[:, -1], rtol=1e-9)
+    np.testing.assert_allclose(acc["k_z"], 1 / c[:, 5, 5], rtol=1e-9)
+    np.testing.assert_allclose(acc["k_phi_z"], 1 / c[:, 2, 2], rtol=1e-9)
 
 
 @pytest.mark.parametrize(

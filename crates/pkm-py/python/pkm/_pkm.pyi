@@ -91,7 +91,7 @@ class Prr3Stiffness:
     def stiffness(
         self, poses: ArrayLike, mode: int = 0, strict: bool = False
     ) -> Tuple[FloatArray, BoolArray]:
-        """``(K (n, 6, 6), ok)``: eq. (2.37) at ``P``, N/m, N/rad, N m/rad."""
+        """``(K (n, 6, 6), ok)``: eq. (2.37) at ``P``, rows and columns ``(rot_x, rot_y, rot_z, x, y, z)`` (angular first), N m/rad, N/rad, N/m."""
     def accuracy(
         self, poses: ArrayLike, mode: int = 0, strict: bool = False
     ) -> Dict[str, npt.NDArray[np.generic]]:
