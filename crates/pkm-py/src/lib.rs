@@ -17,6 +17,14 @@
 //! * [`input`], [`output`], [`rows`]: array checks, array building and the row loop.
 //!
 //! Units are SI throughout (m, rad, kg, N, J, s), as in the Rust crates.
+//!
+//! # Cargo features
+//! * `parallel` (default): vectorized calls spread their rows over rayon's threads (the
+//!   results are the same on any number of threads).
+#![cfg_attr(
+    not(test),
+    warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
+)]
 
 pub mod design;
 pub mod dynamics;
