@@ -178,6 +178,7 @@ fn same_paths<const N: usize>(
     robot: &ChainMechanism<N>,
     generic: &ChainMechanism<N>,
     x: &Vector<N>,
+    two_crosses: bool,
 ) -> Result<(), TestCaseError> {
     for mode in (0..robot.working_mode_count()).map(WorkingMode) {
         let Ok(q) = robot.inverse_kinematics(x, mode) else {
@@ -204,6 +205,30 @@ fn same_paths<const N: usize>(
             "B {} vs {}",
             a.b,
             b.b
+        );
+        // the passive joints: the closed form (Paden-Kahan) closes every leg, and gives the
+        // numeric solver's solution, but for a universal joint at the pivot of a leg whose
+        // strut must turn by about pi (the Gough-Stewart's modes with a negative extension),
+        // where the two crosses are both far from the numeric solver's zero start and each
+        // may pick the other one
+        let (closed, numeric) = (
+            robot.leg_coordinates(x, &q).unwrap(),
+            generic.leg_coordinates(x, &q).unwrap(),
+        );
+        let pose = robot.model().space().pose(x.as_slice());
+        for (i, leg) in robot.model().legs().iter().enumerate() {
+            let e = leg
+                .closure_error(&closed[i], &(pose * leg.attachment()))
+                .norm();
+            prop_assert!(
+                e < 1e-12 * robot.characteristic_length().max(1.0),
+                "leg {i}: closure {e}"
+            );
+        }
+        let dev = gap(robot, &closed, &numeric, true);
+        prop_assert!(
+            dev < 1e-9 || two_crosses,
+            "passive joints {closed:?} vs {numeric:?}"
         );
         // off the assembly, both closures are first-order equal
         let dq = Vector::<N>::repeat(1e-7 * robot.characteristic_length());
@@ -248,8 +273,10 @@ macro_rules! description_checks {
                     let robot = ChainMechanism::<$n>::new(model($file)).unwrap();
                     let generic = ChainMechanism::<$n>::new(model($file).without_closed_forms()).unwrap();
                     prop_assert!(robot.model().legs().iter().all(|l| l.has_closed_form()));
+                    prop_assert!(robot.model().legs().iter().all(|l| l.has_closed_form_passive()));
+                    prop_assert!(generic.model().legs().iter().all(|l| !l.has_closed_form_passive()));
                     let x = pose(&robot, &u, $spread);
-                    same_paths(&robot, &generic, &x)?;
+                    same_paths(&robot, &generic, &x, $file == "gough_stewart")?;
                 }
             }
         }

@@ -86,6 +86,11 @@ impl LegCoordinates {
     pub fn is_empty(&self) -> bool {
         self.count == 0
     }
+
+    /// The coordinate values, to set.
+    pub(crate) fn values_mut(&mut self) -> &mut [f64] {
+        &mut self.values[..self.count]
+    }
 }
 
 impl std::ops::Index<usize> for LegCoordinates {
@@ -148,6 +153,8 @@ pub struct Leg {
     pub(crate) attachment: Isometry3<f64>,
     /// The closed-form sub-solver of the leg, if it has one.
     pub(crate) shortcut: Option<super::shortcut::Shortcut>,
+    /// The closed-form solver of the leg's passive coordinates, if it has one.
+    pub(crate) passive_form: Option<super::passive::ClosedPassive>,
 }
 
 /// Convergence threshold of the leg solver on the scaled residual (rad, and m / `l_ch`).
@@ -285,6 +292,17 @@ impl Leg {
     #[must_use]
     pub fn has_closed_form(&self) -> bool {
         self.shortcut.is_some()
+    }
+
+    /// Whether the leg's passive coordinates are solved in closed form for a given actuated
+    /// one (Paden-Kahan sub-problems: the passive joints split into at most two that place the
+    /// leg's end point about one pivot and at most two revolutes about the end point, as in
+    /// every leg [`has_closed_form`](Self::has_closed_form) recognizes and the U-P-U legs;
+    /// see [`ChainMechanism::leg_coordinates`](super::ChainMechanism::leg_coordinates)).
+    /// Otherwise, or off the assembly, they come from the numeric least-squares solver.
+    #[must_use]
+    pub fn has_closed_form_passive(&self) -> bool {
+        self.passive_form.is_some()
     }
 
     /// Whether the leg ends in a spherical joint (only the position of its end is closed).
@@ -577,6 +595,15 @@ impl Leg {
     /// The passive coordinates that close the leg on `target` (or come closest, in the least
     /// squares sense) with the actuated coordinate at `actuated`.
     pub(crate) fn passive(&self, target: &Isometry3<f64>, actuated: f64, l: f64) -> LegCoordinates {
+        if let Some(q) = self
+            .passive_form
+            .and_then(|form| form.solve(self, target, actuated))
+        {
+            let (_, end) = self.frames(&q);
+            if self.residual(&end, target, l).norm() <= 1e-10 {
+                return q;
+            }
+        }
         let mut free = [true; MAX];
         free[self.actuated] = false;
         let mut best: Option<(f64, LegCoordinates)> = None;
@@ -731,13 +758,12 @@ impl Leg {
     /// `twists[j]`, from one factorization.
     pub(crate) fn rate_jacobian<const N: usize>(
         &self,
-        q: &LegCoordinates,
+        jac: &SMatrix<f64, 6, MAX>,
         twists: &[Twist; N],
         l: f64,
     ) -> SMatrix<f64, MAX, N> {
-        let (jac, _, _) = self.twists(q);
         let rhs = SMatrix::<f64, 6, N>::from_fn(|r, j| twists[j][r]);
-        self.least_squares_columns(jac, rhs, l)
+        self.least_squares_columns(*jac, rhs, l)
     }
 
     /// Least-squares solution of `jac z = rhs` (columns: the coordinates' twists at the end
@@ -793,7 +819,19 @@ impl Leg {
         platform: &PlatformMotion,
         l: f64,
     ) -> LegCoordinates {
-        let (jac, pre, end) = self.twists(q);
+        self.accelerations_from(q, &self.twists(q), qdot, platform, l)
+    }
+
+    /// [`accelerations`](Self::accelerations) from the twists and frames of `q` (as
+    /// [`twists`](Self::twists) gives them).
+    pub(crate) fn accelerations_from(
+        &self,
+        q: &LegCoordinates,
+        (jac, pre, end): &(SMatrix<f64, 6, MAX>, [Isometry3<f64>; MAX], Isometry3<f64>),
+        qdot: &LegCoordinates,
+        platform: &PlatformMotion,
+        l: f64,
+    ) -> LegCoordinates {
         let c = end.translation.vector;
         let cross = |a: &Vector3<f64>, b: &Vector3<f64>| a.cross(b);
         // spatial twists (omega; v at the base origin) and the bias sum sdot_k qdot_k
@@ -833,7 +871,7 @@ impl Leg {
         };
         let rhs_w = omega_dot - bias_w;
         let rhs = Twist::new(rhs_w.x, rhs_w.y, rhs_w.z, rhs_v.x, rhs_v.y, rhs_v.z);
-        self.least_squares(jac, rhs, l)
+        self.least_squares(*jac, rhs, l)
     }
 
     /// A bound (m) on the distance from the base origin to the platform attachment.

@@ -323,9 +323,11 @@ impl<const N: usize> ChainMechanism<N> {
         let mut rates = [LegCoordinates::default(); N];
         let mut accelerations = [LegCoordinates::default(); N];
         for (i, leg) in self.model.legs().iter().enumerate() {
-            rate_jacobians[i] = leg.rate_jacobian(&coordinates[i], &platform.twists(i), l);
+            // the leg's twists and frames, once for its rates and its accelerations
+            let at = leg.twists(&coordinates[i]);
+            rate_jacobians[i] = leg.rate_jacobian(&at.0, &platform.twists(i), l);
             rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
-            accelerations[i] = leg.accelerations(&coordinates[i], &rates[i], &motion, l);
+            accelerations[i] = leg.accelerations_from(&coordinates[i], &at, &rates[i], &motion, l);
         }
         Ok(ChainMotion {
             pose: self.model.space().pose(x.as_slice()),

@@ -78,6 +78,7 @@ mod leg;
 pub mod link;
 mod mechanism;
 mod model;
+mod passive;
 mod planar;
 mod shortcut;
 mod space;

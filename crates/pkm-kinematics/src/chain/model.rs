@@ -437,6 +437,7 @@ impl ChainModel {
         let mut model = model;
         for leg in &mut model.legs {
             leg.shortcut = super::shortcut::recognize(leg, space, characteristic_length);
+            leg.passive_form = super::passive::recognize(leg, characteristic_length);
         }
         Ok(model)
     }
@@ -447,6 +448,7 @@ impl ChainModel {
     pub fn without_closed_forms(mut self) -> Self {
         for leg in &mut self.legs {
             leg.shortcut = None;
+            leg.passive_form = None;
         }
         self
     }
@@ -708,6 +710,7 @@ fn compile_leg(
         spherical_end,
         attachment,
         shortcut: None,
+        passive_form: None,
     })
 }
 
