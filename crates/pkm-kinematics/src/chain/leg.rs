@@ -129,6 +129,63 @@ pub(crate) struct Actuation {
     pub(crate) force: Vector3<f64>,
 }
 
+/// A leg at one configuration ([`Leg::at`]): its coordinates, their twists at the end point
+/// (columns, unused ones zero), its joint frames and end frame, and the normal equations of
+/// its velocity closure, factored once for every least-squares solve at that configuration.
+pub(crate) struct LegAt {
+    pub(crate) q: LegCoordinates,
+    pub(crate) jac: SMatrix<f64, 6, MAX>,
+    pub(crate) pre: [Isometry3<f64>; MAX],
+    pub(crate) end: Isometry3<f64>,
+    /// The twists in rows `(omega; v / l)` (the `omega` rows zero for a final S).
+    scaled: SMatrix<f64, 6, MAX>,
+    /// `scaled^T scaled`, 1 on the diagonal of unused coordinates, factored.
+    normal: nalgebra::LU<f64, nalgebra::Const<MAX>, nalgebra::Const<MAX>>,
+    count: usize,
+    spherical_end: bool,
+    l: f64,
+}
+
+impl LegAt {
+    /// Least-squares solution `z` of `jac z = rhs` for `M` right-hand sides (twists at the end
+    /// point, only their velocity for a final S), in the metric `(omega; v / l)`; unused rows
+    /// zero, all zero where the normal equations are singular.
+    pub(crate) fn least_squares_columns<const M: usize>(
+        &self,
+        mut rhs: SMatrix<f64, 6, M>,
+    ) -> SMatrix<f64, MAX, M> {
+        if self.spherical_end {
+            rhs.fixed_rows_mut::<3>(0).fill(0.0);
+        }
+        let v = rhs.fixed_rows::<3>(3) / self.l;
+        rhs.fixed_rows_mut::<3>(3).copy_from(&v);
+        let g = self.scaled.transpose() * rhs;
+        let mut sol = self
+            .normal
+            .solve(&g)
+            .filter(|s| s.iter().all(|v| v.is_finite()))
+            .unwrap_or_else(SMatrix::zeros);
+        for k in self.count..MAX {
+            sol.row_mut(k).fill(0.0);
+        }
+        sol
+    }
+
+    /// [`least_squares_columns`](Self::least_squares_columns) for one twist.
+    pub(crate) fn least_squares(&self, rhs: &Twist) -> SMatrix<f64, MAX, 1> {
+        self.least_squares_columns(*rhs)
+    }
+
+    /// Rates of the coordinates per unit rate of each platform twist `twists[j]` (taken at the
+    /// end point): column `j` is the least-squares solution for `twists[j]`.
+    pub(crate) fn rate_jacobian<const N: usize>(
+        &self,
+        twists: &[Twist; N],
+    ) -> SMatrix<f64, MAX, N> {
+        self.least_squares_columns(SMatrix::<f64, 6, N>::from_fn(|r, j| twists[j][r]))
+    }
+}
+
 /// The bodies and the stiffness of one described joint, evaluated.
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct JointData {
@@ -595,15 +652,34 @@ impl Leg {
     /// The passive coordinates that close the leg on `target` (or come closest, in the least
     /// squares sense) with the actuated coordinate at `actuated`.
     pub(crate) fn passive(&self, target: &Isometry3<f64>, actuated: f64, l: f64) -> LegCoordinates {
+        self.passive_frames(target, actuated, l).0
+    }
+
+    /// [`passive`](Self::passive), with the joint frames and the end frame at the result (as
+    /// [`frames`](Self::frames) gives them).
+    pub(crate) fn passive_frames(
+        &self,
+        target: &Isometry3<f64>,
+        actuated: f64,
+        l: f64,
+    ) -> (LegCoordinates, [Isometry3<f64>; MAX], Isometry3<f64>) {
         if let Some(q) = self
             .passive_form
             .and_then(|form| form.solve(self, target, actuated))
         {
-            let (_, end) = self.frames(&q);
+            let (pre, end) = self.frames(&q);
             if self.residual(&end, target, l).norm() <= 1e-10 {
-                return q;
+                return (q, pre, end);
             }
         }
+        let q = self.passive_numeric(target, actuated, l);
+        let (pre, end) = self.frames(&q);
+        (q, pre, end)
+    }
+
+    /// [`passive`](Self::passive) by the damped Gauss-Newton solver, from the first of
+    /// [`PASSIVE_STARTS`] starts that closes the leg (else the best one).
+    fn passive_numeric(&self, target: &Isometry3<f64>, actuated: f64, l: f64) -> LegCoordinates {
         let mut free = [true; MAX];
         free[self.actuated] = false;
         let mut best: Option<(f64, LegCoordinates)> = None;
@@ -749,58 +825,44 @@ impl Leg {
     /// Least-squares rates of the coordinates at `q` for which the leg's end moves with the
     /// twist `t` (taken at the end point; only its velocity for a final spherical joint).
     pub(crate) fn rates(&self, q: &LegCoordinates, t: &Twist, l: f64) -> LegCoordinates {
-        let (jac, _, _) = self.twists(q);
-        self.least_squares(jac, *t, l)
+        let (pre, end) = self.frames(q);
+        let at = self.at(q, pre, end, l);
+        self.coordinates_of(&at.least_squares(t).as_slice()[..self.coordinates.len()])
     }
 
-    /// Least-squares rates of the coordinates at `q` per unit rate of each platform twist
-    /// `twists[j]` (taken at the end point): column `j` is [`rates`](Self::rates) for
-    /// `twists[j]`, from one factorization.
-    pub(crate) fn rate_jacobian<const N: usize>(
+    /// The leg at the coordinates `q` (joint frames `pre`, end frame `end`) for its rates and
+    /// accelerations, with the normal equations of its velocity closure factored once.
+    pub(crate) fn at(
         &self,
-        jac: &SMatrix<f64, 6, MAX>,
-        twists: &[Twist; N],
+        q: &LegCoordinates,
+        pre: [Isometry3<f64>; MAX],
+        end: Isometry3<f64>,
         l: f64,
-    ) -> SMatrix<f64, MAX, N> {
-        let rhs = SMatrix::<f64, 6, N>::from_fn(|r, j| twists[j][r]);
-        self.least_squares_columns(*jac, rhs, l)
-    }
-
-    /// Least-squares solution of `jac z = rhs` (columns: the coordinates' twists at the end
-    /// point; only the velocity rows for a final spherical joint), in rows `(omega; v / l)`.
-    fn least_squares(&self, jac: SMatrix<f64, 6, MAX>, rhs: Twist, l: f64) -> LegCoordinates {
-        let sol = self.least_squares_columns(jac, rhs, l);
-        self.coordinates_from(&sol.as_slice()[..self.coordinates.len()])
-    }
-
-    /// [`least_squares`](Self::least_squares) for `M` right-hand sides at once (unused rows
-    /// of the solution zero; all zero where the normal equations are singular).
-    fn least_squares_columns<const M: usize>(
-        &self,
-        mut jac: SMatrix<f64, 6, MAX>,
-        mut rhs: SMatrix<f64, 6, M>,
-        l: f64,
-    ) -> SMatrix<f64, MAX, M> {
-        let n = self.coordinates.len();
+    ) -> LegAt {
+        let jac = self.twist_columns(q, &pre, &end);
+        let mut scaled = jac;
         if self.spherical_end {
-            jac.fixed_rows_mut::<3>(0).fill(0.0);
-            rhs.fixed_rows_mut::<3>(0).fill(0.0);
+            scaled.fixed_rows_mut::<3>(0).fill(0.0);
         }
         // rows (omega; v / l) make the normal equations dimensionless
-        let v = jac.fixed_rows::<3>(3) / l;
-        jac.fixed_rows_mut::<3>(3).copy_from(&v);
-        let v = rhs.fixed_rows::<3>(3) / l;
-        rhs.fixed_rows_mut::<3>(3).copy_from(&v);
-        let mut h = jac.transpose() * jac;
+        let v = scaled.fixed_rows::<3>(3) / l;
+        scaled.fixed_rows_mut::<3>(3).copy_from(&v);
+        let n = self.coordinates.len();
+        let mut h = scaled.transpose() * scaled;
         for k in n..MAX {
             h[(k, k)] = 1.0;
         }
-        let g = jac.transpose() * rhs;
-        let mut sol = solve(&h, &g).unwrap_or_else(SMatrix::zeros);
-        for k in n..MAX {
-            sol.row_mut(k).fill(0.0);
+        LegAt {
+            q: *q,
+            jac,
+            pre,
+            end,
+            scaled,
+            normal: h.lu(),
+            count: n,
+            spherical_end: self.spherical_end,
+            l,
         }
-        sol
     }
 
     /// Least-squares accelerations of the coordinates at `(q, qdot)` for which the leg's end
@@ -819,19 +881,20 @@ impl Leg {
         platform: &PlatformMotion,
         l: f64,
     ) -> LegCoordinates {
-        self.accelerations_from(q, &self.twists(q), qdot, platform, l)
+        let (pre, end) = self.frames(q);
+        self.accelerations_at(&self.at(q, pre, end, l), qdot, platform)
     }
 
-    /// [`accelerations`](Self::accelerations) from the twists and frames of `q` (as
-    /// [`twists`](Self::twists) gives them).
-    pub(crate) fn accelerations_from(
+    /// [`accelerations`](Self::accelerations) of the leg `at` one configuration.
+    pub(crate) fn accelerations_at(
         &self,
-        q: &LegCoordinates,
-        (jac, pre, end): &(SMatrix<f64, 6, MAX>, [Isometry3<f64>; MAX], Isometry3<f64>),
+        at: &LegAt,
         qdot: &LegCoordinates,
         platform: &PlatformMotion,
-        l: f64,
     ) -> LegCoordinates {
+        let LegAt {
+            q, jac, pre, end, ..
+        } = at;
         let c = end.translation.vector;
         let cross = |a: &Vector3<f64>, b: &Vector3<f64>| a.cross(b);
         // spatial twists (omega; v at the base origin) and the bias sum sdot_k qdot_k
@@ -871,7 +934,7 @@ impl Leg {
         };
         let rhs_w = omega_dot - bias_w;
         let rhs = Twist::new(rhs_w.x, rhs_w.y, rhs_w.z, rhs_v.x, rhs_v.y, rhs_v.z);
-        self.least_squares(*jac, rhs, l)
+        self.coordinates_of(&at.least_squares(&rhs).as_slice()[..self.coordinates.len()])
     }
 
     /// A bound (m) on the distance from the base origin to the platform attachment.

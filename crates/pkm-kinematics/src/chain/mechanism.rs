@@ -315,19 +315,23 @@ impl<const N: usize> ChainMechanism<N> {
     ) -> Result<ChainMotion<N>> {
         ensure_finite("operational velocity", xdot.as_slice())?;
         ensure_finite("operational acceleration", xddot.as_slice())?;
-        let coordinates = self.leg_coordinates(x, q)?;
+        ensure_finite("pose", x.as_slice())?;
+        ensure_finite("joint position", q.as_slice())?;
         let platform = self.platform(x);
         let motion = self.platform_motion(&platform, x, xdot, xddot);
         let l = self.model.characteristic_length();
+        let mut coordinates = [LegCoordinates::default(); N];
         let mut rate_jacobians = [SMatrix::<f64, MAX_LEG_COORDINATES, N>::zeros(); N];
         let mut rates = [LegCoordinates::default(); N];
         let mut accelerations = [LegCoordinates::default(); N];
         for (i, leg) in self.model.legs().iter().enumerate() {
-            // the leg's twists and frames, once for its rates and its accelerations
-            let at = leg.twists(&coordinates[i]);
-            rate_jacobians[i] = leg.rate_jacobian(&at.0, &platform.twists(i), l);
+            // the leg's frames and twists once, for its rates and its accelerations
+            let (coords, pre, end) = leg.passive_frames(&platform.targets[i], q[i], l);
+            let at = leg.at(&coords, pre, end, l);
+            coordinates[i] = coords;
+            rate_jacobians[i] = at.rate_jacobian(&platform.twists(i));
             rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
-            accelerations[i] = leg.accelerations_from(&coordinates[i], &at, &rates[i], &motion, l);
+            accelerations[i] = leg.accelerations_at(&at, &rates[i], &motion);
         }
         Ok(ChainMotion {
             pose: self.model.space().pose(x.as_slice()),
