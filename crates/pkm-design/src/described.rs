@@ -111,7 +111,11 @@ impl<const N: usize> DescribedFamily<N> {
     /// # Errors
     /// [`DesignError::Parameter`] for no parameter, no pose or inverted bounds;
     /// [`DesignError::Kinematics`] for a parameter the description does not have or bounds
-    /// it rejects (both bounds are tried).
+    /// it rejects (both bounds are tried), a description of another number of operational
+    /// coordinates than `N`, or a working mode it does not have;
+    /// [`DesignError::Stiffness`] for a description without the bodies the objectives read
+    /// (a body with extent and no section: [`ChainStiffness::new`]'s errors), so that such a
+    /// family is refused here rather than every design of it failing.
     pub fn new(
         model: ChainModel,
         parameters: Vec<DesignParameter>,
@@ -144,6 +148,10 @@ impl<const N: usize> DescribedFamily<N> {
             model.with_parameter(&p.name, p.lower)?;
             model.with_parameter(&p.name, p.upper)?;
         }
+        described_mass(&model)?;
+        ChainStiffness::new(ChainMechanism::<N>::new(model.clone())?)?
+            .robot()
+            .check_mode(mode)?;
         Ok(Self {
             model,
             parameters,

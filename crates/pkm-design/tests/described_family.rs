@@ -122,3 +122,38 @@ fn a_design_of_the_wrong_length_or_an_unknown_parameter_is_refused() {
         .is_err()
     );
 }
+
+#[test]
+fn a_description_without_sections_a_missing_mode_or_another_dof_is_refused() {
+    let pose = || vec![Vector3::zeros()];
+    let params = || vec![DesignParameter::new("l2", 0.25, 0.35)];
+    // rrr3.toml is the same 3-RRR without bodies: no section for the stiffness to read
+    let bare = ChainModel::from_toml_file(
+        &PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/mechanisms/rrr3.toml"),
+    )
+    .unwrap();
+    let err = DescribedFamily::<3>::new(bare, params(), pose(), WorkingMode(0)).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            pkm_design::DesignError::Stiffness(
+                pkm_stiffness::StiffnessError::MissingSection { .. }
+            )
+        ),
+        "{err}"
+    );
+    // the 3-RRR has 2^3 working modes: 0..8
+    let err = DescribedFamily::<3>::new(rrr3(), params(), pose(), WorkingMode(8)).unwrap_err();
+    assert!(err.to_string().contains("mode 8"), "{err}");
+    assert!(DescribedFamily::<3>::new(rrr3(), params(), pose(), WorkingMode(7)).is_ok());
+    // a planar description is not a family of 6 operational coordinates
+    assert!(
+        DescribedFamily::<6>::new(
+            rrr3(),
+            params(),
+            vec![pkm_kinematics::Vector::<6>::zeros()],
+            WorkingMode(0)
+        )
+        .is_err()
+    );
+}
