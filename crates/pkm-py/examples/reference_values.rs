@@ -4,11 +4,14 @@
 //! Writes, as JSON, the inverse kinematics, Jacobians and `1/kappa` of the thesis mechanisms
 //! and of described mechanisms at fixed poses, the 3-PRR stiffness and accuracy indices,
 //! the inverse dynamics of the 3-PRR and the Orthoglide along a few samples, the assessment
-//! of 3-PRR designs and the evaluation of Orthoglide placements. `crates/pkm-py/tests` compares
+//! of 3-PRR designs, the evaluation and assessment of designs of described families (the
+//! 3-RRR and the Orthoglide of `examples/mechanisms/*_stiffness.toml`) and the evaluation of
+//! Orthoglide placements. `crates/pkm-py/tests` compares
 //! the bindings with them to 1e-12.
 
 use std::path::Path;
 
+use pkm::design::described::{DescribedFamily, DesignParameter};
 use pkm::design::{Prr3Study, Prr3StudyParams, Synthesis};
 use pkm::dynamics::{InverseDynamics, MotionState, OrthoglideDynamics, Prr3Dynamics, Prr3Masses};
 use pkm::kinematics::{
@@ -85,6 +88,48 @@ fn described<const N: usize>(
     let home: [f64; N] = std::array::from_fn(|k| model.home()[k]);
     let m = ChainMechanism::<N>::new(model)?;
     Ok(kinematics(file, Some(file), &m, &around(home, scale), mode))
+}
+
+/// The family of the description `file` over `parameters` `(name, lower, upper)` at `poses`
+/// in `mode`: its spec, and `DescribedFamily::evaluate` and `Synthesis::assess` of each
+/// design of `population` (`null` objectives and the error where the evaluation fails).
+fn described_family<const N: usize>(
+    root: &Path,
+    file: &str,
+    parameters: &[(&str, f64, f64)],
+    poses: &[[f64; N]],
+    mode: u32,
+    population: &[Vec<f64>],
+) -> Result<Value, Error> {
+    let model = ChainModel::from_toml_file(&root.join(file))?;
+    let family = Synthesis::new(DescribedFamily::<N>::new(
+        model,
+        parameters
+            .iter()
+            .map(|&(name, lower, upper)| DesignParameter::new(name, lower, upper))
+            .collect(),
+        poses.iter().map(|p| Vector::<N>::from(*p)).collect(),
+        WorkingMode(mode),
+    )?);
+    let rows: Vec<Value> = population
+        .iter()
+        .map(|x| {
+            let a = family.assess(x);
+            let assess = json!({ "objectives": a.objectives, "constraints": a.constraints,
+                                 "feasible": a.feasible, "infeasibility": a.infeasibility });
+            match family.family().evaluate(x) {
+                Ok((objectives, unreached)) => json!({
+                    "ok": true, "objectives": objectives, "unreached": unreached,
+                    "assess": assess }),
+                Err(e) => json!({ "ok": false, "error": e.to_string(), "assess": assess }),
+            }
+        })
+        .collect();
+    let poses: Vec<&[f64]> = poses.iter().map(|p| p.as_slice()).collect();
+    Ok(json!({
+        "file": file, "parameters": parameters, "poses": poses, "mode": mode,
+        "population": population, "rows": rows,
+    }))
 }
 
 fn dynamics<D: InverseDynamics<3>>(
@@ -197,6 +242,43 @@ fn main() -> Result<(), Error> {
         })
         .collect();
 
+    // the families of pkm.sweep.DESCRIBED (crates/pkm-py/python/pkm/sweep.py): designs at the
+    // shipped values, inside the bounds, with a pose out of reach, and with a negative section
+    // radius (an error)
+    let described_families = vec![
+        described_family::<3>(
+            &root,
+            "examples/mechanisms/rrr3_stiffness.toml",
+            &[
+                ("l2", 0.25, 0.35),
+                ("r_1", 0.006, 0.014),
+                ("r_2", 0.005, 0.012),
+            ],
+            &[[0.0, 0.0, 0.0], [0.03, -0.02, 0.1], [-0.02, 0.03, -0.1]],
+            0,
+            &[
+                vec![0.3, 0.010, 0.008],
+                vec![0.26, 0.007, 0.011],
+                vec![0.34, 0.013, 0.006],
+                vec![0.12, 0.010, 0.008],
+                vec![0.3, -0.010, 0.008],
+            ],
+        )?,
+        described_family::<3>(
+            &root,
+            "examples/mechanisms/orthoglide_stiffness.toml",
+            &[("L", 0.28, 0.36), ("d", 0.06, 0.10), ("m_bar", 0.08, 0.16)],
+            &[[0.0, 0.0, 0.0], [0.04, -0.03, 0.05], [-0.05, -0.05, -0.05]],
+            0,
+            &[
+                vec![0.310, 0.080, 0.117],
+                vec![0.29, 0.065, 0.09],
+                vec![0.35, 0.095, 0.15],
+                vec![0.310, 0.080, -0.117],
+            ],
+        )?,
+    ];
+
     let placement = orthoglide_3axis_rectangle(0.03, 0.06, FEED_RATE)?;
     let placements = [
         [0.0, 0.0, 0.0, 0.3],
@@ -222,6 +304,7 @@ fn main() -> Result<(), Error> {
             "orthoglide_3axis": dynamics(&ortho_dyn, &ortho_samples, 0)?,
         },
         "design": { "population": designs, "rows": design_rows },
+        "described_families": described_families,
         "placement": { "population": placements, "rows": placement_rows },
     });
     println!("{}", serde_json::to_string_pretty(&out)?);

@@ -1,5 +1,7 @@
 //! `pkm.Prr3Study`: the 3-PRR dimensional synthesis study (thesis sec. 2.5, problem 2.55)
-//! evaluated over a population of designs.
+//! evaluated over a population of designs, and the parts of a design binding that do not
+//! depend on the family (objectives, NSGA-II run, assessment), shared with
+//! [`crate::described`].
 
 use numpy::PyArray1;
 use pkm::design::{DesignFamily, Prr3Study as Study, Prr3StudyParams, Synthesis};
@@ -35,7 +37,11 @@ impl Prr3Study {
 }
 
 /// `values` (all rows of equal `width`, or empty) as an `(n, width)` array, empty rows zero.
-fn table<'py>(py: Python<'py>, rows: &[&[f64]], width: usize) -> PyResult<Bound<'py, PyAny>> {
+pub(crate) fn table<'py>(
+    py: Python<'py>,
+    rows: &[&[f64]],
+    width: usize,
+) -> PyResult<Bound<'py, PyAny>> {
     let values = rows
         .iter()
         .flat_map(|r| {
@@ -91,19 +97,8 @@ impl Prr3Study {
 
     /// The objectives as `(name, unit, sense)` with sense `"minimize"` or `"maximize"`.
     #[getter]
-    fn objectives(&self) -> Vec<(&'static str, &'static str, &'static str)> {
-        self.synthesis
-            .family()
-            .objectives()
-            .iter()
-            .map(|o| {
-                let sense = match o.sense {
-                    Sense::Minimize => "minimize",
-                    Sense::Maximize => "maximize",
-                };
-                (o.name, o.unit, sense)
-            })
-            .collect()
+    fn objectives(&self) -> Vec<ObjectiveTuple> {
+        objective_tuples(self.synthesis.family())
     }
 
     /// The names of the normalized constraints `g <= 0`.
@@ -127,27 +122,7 @@ impl Prr3Study {
         generations: usize,
         seed: u64,
     ) -> PyResult<Bound<'py, PyDict>> {
-        let synthesis = &self.synthesis;
-        let result = py
-            .detach(|| synthesis.run_nsga2(pop_size, generations, seed))
-            .map_err(error::design)?;
-        let family = synthesis.family();
-        let (d, m, c) = (
-            family.dimension(),
-            family.objectives().len(),
-            family.constraint_names().len(),
-        );
-        let front = &result.front;
-        let x: Vec<&[f64]> = front.iter().map(|r| r.x.as_slice()).collect();
-        let f: Vec<&[f64]> = front.iter().map(|r| r.objectives.as_slice()).collect();
-        let g: Vec<&[f64]> = front.iter().map(|r| r.constraints.as_slice()).collect();
-        let dict = PyDict::new(py);
-        dict.set_item("front_x", table(py, &x, d)?)?;
-        dict.set_item("front_objectives", table(py, &f, m)?)?;
-        dict.set_item("front_constraints", table(py, &g, c)?)?;
-        dict.set_item("n_evaluations", result.optimization.n_evaluations)?;
-        dict.set_item("n_failed", result.optimization.n_failed)?;
-        Ok(dict)
+        run_nsga2(py, &self.synthesis, pop_size, generations, seed)
     }
 
     /// The physical evaluation (`Prr3Study::evaluate`) of every design of `population`: a
@@ -217,35 +192,115 @@ impl Prr3Study {
     /// `objectives`), `constraints` `(n, k)` (normalized, `g <= 0` holds), the masks
     /// `assessed` (False: both rows are zero, the design could not be assessed) and
     /// `feasible`, and `infeasibility` (the Rust reason or violated constraint, or None).
+    /// `strict=True` raises `DesignError` for the first design that could not be assessed.
+    #[pyo3(signature = (population, strict = false))]
     fn assess<'py>(
         &self,
         py: Python<'py>,
         population: ArrayArg<'py>,
+        strict: bool,
     ) -> PyResult<Bound<'py, PyDict>> {
         let pop = self.population(&population)?;
-        let synthesis = &self.synthesis;
-        let records = py.detach(|| rows::map(pop.len(), |i| synthesis.assess(pop.row(i))));
-        let family = synthesis.family();
-        let (m, k) = (family.objectives().len(), family.constraint_names().len());
-        let dict = PyDict::new(py);
-        let objectives: Vec<&[f64]> = records.iter().map(|r| r.objectives.as_slice()).collect();
-        let constraints: Vec<&[f64]> = records.iter().map(|r| r.constraints.as_slice()).collect();
-        dict.set_item("objectives", table(py, &objectives, m)?)?;
-        dict.set_item("constraints", table(py, &constraints, k)?)?;
-        dict.set_item(
-            "assessed",
-            output::vec1(
-                py,
-                records.iter().map(|r| !r.objectives.is_empty()).collect(),
-            ),
-        )?;
-        dict.set_item(
-            "feasible",
-            output::vec1(py, records.iter().map(|r| r.feasible).collect()),
-        )?;
-        let reasons: Vec<Option<String>> =
-            records.iter().map(|r| r.infeasibility.clone()).collect();
-        dict.set_item("infeasibility", reasons)?;
-        Ok(dict)
+        assess(py, &self.synthesis, &pop, strict)
     }
+}
+
+/// An objective as Python sees it: `(name, unit, "minimize" | "maximize")`.
+pub(crate) type ObjectiveTuple = (&'static str, &'static str, &'static str);
+
+/// The objectives of `family` as [`ObjectiveTuple`]s.
+pub(crate) fn objective_tuples<F: DesignFamily>(family: &F) -> Vec<ObjectiveTuple> {
+    family
+        .objectives()
+        .iter()
+        .map(|o| {
+            let sense = match o.sense {
+                Sense::Minimize => "minimize",
+                Sense::Maximize => "maximize",
+            };
+            (o.name, o.unit, sense)
+        })
+        .collect()
+}
+
+/// `Synthesis::run_nsga2` of `synthesis` with the GIL released, as the dict of the
+/// bindings' `run_nsga2`: `front_x` `(k, d)`, `front_objectives` `(k, m)` (physical),
+/// `front_constraints` `(k, c)`, `n_evaluations`, `n_failed`.
+///
+/// # Errors
+/// `DesignError` with the Rust message for settings the optimizer refuses.
+pub(crate) fn run_nsga2<'py, F: DesignFamily>(
+    py: Python<'py>,
+    synthesis: &Synthesis<F>,
+    pop_size: usize,
+    generations: usize,
+    seed: u64,
+) -> PyResult<Bound<'py, PyDict>> {
+    let result = py
+        .detach(|| synthesis.run_nsga2(pop_size, generations, seed))
+        .map_err(error::design)?;
+    let family = synthesis.family();
+    let (d, m, c) = (
+        family.variables().len(),
+        family.objectives().len(),
+        family.constraint_names().len(),
+    );
+    let front = &result.front;
+    let x: Vec<&[f64]> = front.iter().map(|r| r.x.as_slice()).collect();
+    let f: Vec<&[f64]> = front.iter().map(|r| r.objectives.as_slice()).collect();
+    let g: Vec<&[f64]> = front.iter().map(|r| r.constraints.as_slice()).collect();
+    let dict = PyDict::new(py);
+    dict.set_item("front_x", table(py, &x, d)?)?;
+    dict.set_item("front_objectives", table(py, &f, m)?)?;
+    dict.set_item("front_constraints", table(py, &g, c)?)?;
+    dict.set_item("n_evaluations", result.optimization.n_evaluations)?;
+    dict.set_item("n_failed", result.optimization.n_failed)?;
+    Ok(dict)
+}
+
+/// `Synthesis::assess` of every row of `pop` with the GIL released, as the dict of the
+/// bindings' `assess`: `objectives` `(n, m)`, `constraints` `(n, k)`, the masks `assessed`
+/// and `feasible`, and `infeasibility`.
+///
+/// # Errors
+/// With `strict`, `DesignError` for the first row that could not be assessed, prefixed by
+/// its row.
+pub(crate) fn assess<'py, F: DesignFamily>(
+    py: Python<'py>,
+    synthesis: &Synthesis<F>,
+    pop: &Rows,
+    strict: bool,
+) -> PyResult<Bound<'py, PyDict>> {
+    let records = py.detach(|| rows::map(pop.len(), |i| synthesis.assess(pop.row(i))));
+    if strict {
+        if let Some((row, r)) = records
+            .iter()
+            .enumerate()
+            .find(|(_, r)| r.objectives.is_empty())
+        {
+            let reason = r.infeasibility.as_deref().unwrap_or("design not assessed");
+            return Err(error::at_row(row, reason, error::design));
+        }
+    }
+    let family = synthesis.family();
+    let (m, k) = (family.objectives().len(), family.constraint_names().len());
+    let dict = PyDict::new(py);
+    let objectives: Vec<&[f64]> = records.iter().map(|r| r.objectives.as_slice()).collect();
+    let constraints: Vec<&[f64]> = records.iter().map(|r| r.constraints.as_slice()).collect();
+    dict.set_item("objectives", table(py, &objectives, m)?)?;
+    dict.set_item("constraints", table(py, &constraints, k)?)?;
+    dict.set_item(
+        "assessed",
+        output::vec1(
+            py,
+            records.iter().map(|r| !r.objectives.is_empty()).collect(),
+        ),
+    )?;
+    dict.set_item(
+        "feasible",
+        output::vec1(py, records.iter().map(|r| r.feasible).collect()),
+    )?;
+    let reasons: Vec<Option<String>> = records.iter().map(|r| r.infeasibility.clone()).collect();
+    dict.set_item("infeasibility", reasons)?;
+    Ok(dict)
 }

@@ -11,12 +11,20 @@
 //! * [`dynamics`]: inverse dynamics and energies of the 3-PRR and the Orthoglide 3-axis along
 //!   sampled trajectories;
 //! * [`design`]: the 3-PRR design study (2.55) over a population;
+//! * [`described`]: the design family of a described mechanism over named parameters of its
+//!   description (mass of its bodies against its worst translational stiffness), over a
+//!   population or optimized by NSGA-II, for descriptions of 2, 3 and 6 coordinates;
 //! * [`placement`]: the Orthoglide 3-axis path placement (4.29)-(4.30) over a population;
 //! * [`error`]: the exception hierarchy (`pkm.PkmError`, a `ValueError`) that carries the
 //!   Rust errors' messages;
 //! * [`input`], [`output`], [`rows`]: array checks, array building and the row loop.
 //!
 //! Units are SI throughout (m, rad, kg, N, J, s), as in the Rust crates.
+//!
+//! The Python modules of the package (`python/pkm`) build on this one: `pkm.pymoo` (a pymoo
+//! `Problem` around `Prr3Study`, `DescribedFamily` or `OrthoglidePlacement`) and `pkm.sweep`
+//! (design-family sweeps, the 3-PRR's working modes and the shipped described mechanisms, each
+//! with its own NSGA-II run, on Dask or in one process with the same fronts).
 //!
 //! # Cargo features
 //! * `parallel` (default): vectorized calls spread their rows over rayon's threads (the
@@ -26,6 +34,7 @@
     warn(clippy::unwrap_used, clippy::expect_used, clippy::panic)
 )]
 
+pub mod described;
 pub mod design;
 pub mod dynamics;
 pub mod error;
@@ -46,6 +55,7 @@ fn _pkm(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<stiffness::Prr3Stiffness>()?;
     m.add_class::<dynamics::Dynamics>()?;
     m.add_class::<design::Prr3Study>()?;
+    m.add_class::<described::DescribedFamily>()?;
     m.add_class::<placement::OrthoglidePlacement>()?;
 
     m.add("PARALLEL", cfg!(feature = "parallel"))?;

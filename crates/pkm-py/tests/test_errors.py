@@ -111,3 +111,55 @@ def test_dynamics_input_is_checked():
     # a trajectory is evaluated whole: an unreachable sample raises, naming it
     with pytest.raises(pkm.DynamicsError, match="sample 1: .*unreachable"):
         d.inverse_dynamics([[0.05, -0.02, 1.0], [0.0, 0.0, 0.0]], np.zeros((2, 3)), np.zeros((2, 3)))
+
+
+RRR3 = ROOT / "examples/mechanisms/rrr3_stiffness.toml"
+RRR3_POSES = [[0.0, 0.0, 0.0], [0.03, -0.02, 0.1]]
+
+
+def described(parameters=(("l2", 0.25, 0.35),), poses=RRR3_POSES, mode=0, path=RRR3):
+    return pkm.DescribedFamily(path, list(parameters), poses, mode)
+
+
+def test_described_family_input_is_checked(tmp_path):
+    # parameters the description does not have, and bounds it rejects: the Rust message
+    with pytest.raises(pkm.DesignError, match="parameters.no_such: unknown parameter"):
+        described([("no_such", 0.0, 1.0)])
+    with pytest.raises(pkm.DesignError, match="`design parameters` = 0: at least one is needed"):
+        described([])
+    # a description without sections: the stiffness names the leg, joint and body
+    with pytest.raises(pkm.DesignError, match="leg 0, joint 0: link needs beams"):
+        described(path=ROOT / "examples/mechanisms/rrr3.toml")
+    with pytest.raises(pkm.DesignError, match="mode 8 does not exist"):
+        described(mode=8)
+    # bounds: finite, in order, each parameter once, named
+    with pytest.raises(pkm.InputError, match=r'parameters\[0\] \("l2"\): bounds \(NaN, 0.35\) must be finite'):
+        described([("l2", np.nan, 0.35)])
+    with pytest.raises(pkm.InputError, match=r'parameters\[1\] \("r_1"\): lower bound 0.02 above'):
+        described([("l2", 0.25, 0.35), ("r_1", 0.02, 0.01)])
+    with pytest.raises(pkm.InputError, match=r'parameters\[1\] \("l2"\): given twice'):
+        described([("l2", 0.25, 0.35), ("l2", 0.2, 0.3)])
+    # poses: the description's dof, finite, at least one
+    with pytest.raises(pkm.InputError, match=r"poses must have shape \(n, 3\), got shape \[2, 2\]"):
+        described(poses=np.zeros((2, 2)))
+    with pytest.raises(pkm.InputError, match=r"poses\[1, 2\] is NaN"):
+        described(poses=[[0.0, 0.0, 0.0], [0.0, 0.0, np.nan]])
+    with pytest.raises(pkm.DesignError, match="`poses` = 0: at least one is needed"):
+        described(poses=np.zeros((0, 3)))
+    # files and texts
+    with pytest.raises(pkm.KinematicsError, match="nowhere.toml"):
+        described(path=tmp_path / "nowhere.toml")
+    with pytest.raises(pkm.KinematicsError):
+        pkm.DescribedFamily.from_toml("name = 'x'\n", [("l2", 0.25, 0.35)], RRR3_POSES)
+    with pytest.raises(pkm.KinematicsError, match="larger than"):
+        pkm.DescribedFamily.from_toml("#" * (1 << 21), [("l2", 0.25, 0.35)], RRR3_POSES)
+    # populations and runs
+    family = described()
+    with pytest.raises(pkm.InputError, match=r"population must have shape \(n, 1\)"):
+        family.evaluate(np.zeros((2, 3)))
+    with pytest.raises(pkm.InputError, match=r"population\[0, 0\] is inf"):
+        family.assess([[np.inf]])
+    with pytest.raises(pkm.DesignError):
+        family.run_nsga2(0, 3, 1)
+    # an empty population is empty arrays
+    assert family.evaluate(np.zeros((0, 1)))["objectives"].shape == (0, 2)

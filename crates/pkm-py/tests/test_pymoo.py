@@ -31,6 +31,23 @@ def test_design_problem_is_the_study_with_maximized_objectives_negated():
     assert (out["G"][2] > 0).any() and (out["G"][0] <= 0).all()
 
 
+def test_described_family_problem_negates_the_stiffness(root):
+    family = pkm.DescribedFamily(
+        root / "examples/mechanisms/rrr3_stiffness.toml",
+        [("l2", 0.25, 0.35), ("r_1", 0.006, 0.014)],
+        [[0.0, 0.0, 0.0], [0.03, -0.02, 0.1]],
+    )
+    problem = PkmProblem(family)
+    assert (problem.n_var, problem.n_obj, problem.n_ieq_constr) == (2, 2, 1)
+    # the shipped design, and one whose forearms are too short for the poses (unreached)
+    x = np.array([[0.3, 0.010], [0.12, 0.010]])
+    out = problem.evaluate(x, return_as_dictionary=True)
+    a = family.assess(x)
+    np.testing.assert_array_equal(out["F"], a["objectives"] * [1.0, -1.0])
+    np.testing.assert_array_equal(out["G"], a["constraints"])
+    assert out["G"][0, 0] <= 0 < out["G"][1, 0]
+
+
 def test_rows_that_cannot_be_evaluated_are_infeasible_and_last():
     problem = PkmProblem(pkm.OrthoglidePlacement(), objectives=[0, 3])
     assert (problem.n_var, problem.n_obj, problem.n_ieq_constr) == (4, 2, 12)
@@ -51,7 +68,7 @@ def test_pymoo_nsga2_runs_on_the_study():
 
 
 def test_wrapping_something_else_raises():
-    with pytest.raises(TypeError, match="Prr3Study or pkm.OrthoglidePlacement"):
+    with pytest.raises(TypeError, match="Prr3Study, pkm.DescribedFamily or pkm.OrthoglidePlacement"):
         PkmProblem(pkm.Mechanism.prr3())
 
 

@@ -1,5 +1,6 @@
 """Every binding against the Rust API (reference values of examples/reference_values.rs),
-to 1e-12: the thesis mechanisms and described mechanisms (Delta, 3-PRR, wrist, Gough-Stewart).
+to 1e-12: the thesis mechanisms and described mechanisms (Delta, 3-PRR, wrist, Gough-Stewart),
+and the design families of described mechanisms (3-RRR, Orthoglide).
 """
 
 import numpy as np
@@ -138,3 +139,49 @@ def test_placement_evaluation_equals_the_rust_api(reference):
         else:
             assert out["errors"][i] == r["error"]
             assert not out["feasible"][i] and not out["objectives"][i].any()
+
+
+def described_family_entries():
+    data = load_reference()
+    return [pytest.param(i, id=e["file"].rsplit("/", 1)[-1]) for i, e in enumerate(data["described_families"])]
+
+
+@pytest.mark.parametrize("index", described_family_entries())
+def test_described_family_equals_the_rust_api(reference, index):
+    entry = reference["described_families"][index]
+    family = pkm.DescribedFamily(
+        ROOT / entry["file"], [tuple(p) for p in entry["parameters"]], entry["poses"], entry["mode"]
+    )
+    population = entry["population"]
+    e = family.evaluate(population)
+    a = family.assess(population)
+    rows = entry["rows"]
+    np.testing.assert_array_equal(e["ok"], [r["ok"] for r in rows])
+    # the population holds evaluated designs, one with a pose out of reach and one that fails
+    assert all(e["ok"][:3]) and not all(e["ok"])
+    for i, r in enumerate(rows):
+        if r["ok"]:
+            close(e["objectives"][i], r["objectives"], max(r["objectives"]))
+            assert e["unreached"][i] == r["unreached"] and e["errors"][i] is None
+        else:
+            assert e["errors"][i] == r["error"]
+            assert not e["objectives"][i].any() and e["unreached"][i] == 0
+        expected = r["assess"]
+        assert a["assessed"][i] == bool(expected["objectives"])
+        if expected["objectives"]:
+            close(a["objectives"][i], expected["objectives"], max(expected["objectives"]))
+            close(a["constraints"][i], expected["constraints"])
+        assert a["feasible"][i] == expected["feasible"]
+        assert a["infeasibility"][i] == expected["infeasibility"]
+    failed = [i for i, r in enumerate(rows) if not r["ok"]]
+    with pytest.raises(pkm.DesignError) as info:
+        family.evaluate(population, strict=True)
+    assert str(info.value) == f'row {failed[0]}: {rows[failed[0]]["error"]}'
+    with pytest.raises(pkm.DesignError, match=f"row {failed[0]}: "):
+        family.assess(population, strict=True)
+
+
+def test_the_described_reference_has_a_design_short_of_its_poses(reference):
+    # the 3-RRR's forearms of 0.12 m do not reach two of its three poses: g = 2/3
+    rows = [r for e in reference["described_families"] for r in e["rows"]]
+    assert any(r["ok"] and r["unreached"] > 0 and not r["assess"]["feasible"] for r in rows)

@@ -18,6 +18,7 @@ of a trajectory is evaluated whole: a sample that cannot be evaluated raises ``D
 
 from ._pkm import (
     PARALLEL,
+    DescribedFamily,
     DesignError,
     Dynamics,
     DynamicsError,
@@ -34,6 +35,7 @@ from ._pkm import (
 
 __all__ = [
     "PARALLEL",
+    "DescribedFamily",
     "DesignError",
     "Dynamics",
     "DynamicsError",

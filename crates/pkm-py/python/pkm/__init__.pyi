@@ -1,5 +1,6 @@
 from ._pkm import (
     PARALLEL as PARALLEL,
+    DescribedFamily as DescribedFamily,
     DesignError as DesignError,
     Dynamics as Dynamics,
     DynamicsError as DynamicsError,

@@ -135,11 +135,66 @@ class Prr3Study:
     def constraint_names(self) -> List[str]: ...
     def evaluate(self, population: ArrayLike) -> Dict[str, object]:
         """Physical values: ``moving_mass`` (kg), ``workspace_radius`` (m), ``home``, masks."""
-    def assess(self, population: ArrayLike) -> Dict[str, object]:
-        """``objectives (n, m)``, ``constraints (n, k)``, ``assessed``, ``feasible``."""
+    def assess(self, population: ArrayLike, strict: bool = False) -> Dict[str, object]:
+        """``objectives (n, m)``, ``constraints (n, k)``, ``assessed``, ``feasible``;
+        ``strict=True`` raises ``DesignError`` for the first unassessed row."""
     def run_nsga2(self, pop_size: int, generations: int, seed: int) -> Dict[str, object]:
         """pkm-moo's NSGA-II: ``front_x``, ``front_objectives`` (physical), ``front_constraints``,
         ``n_evaluations``, ``n_failed``."""
+
+DesignParameterSpec = Tuple[str, float, float]
+
+class DescribedFamily:
+    """The synthesis of a described mechanism over named parameters of its description:
+    objectives ``mass`` (kg, minimized) and ``k_t_min`` (N/m, maximized: the worst
+    translational stiffness over ``poses``), constraint ``poses_reached`` (share of unreached
+    poses, ``g <= 0``). ``parameters``: ``(name, lower, upper)`` in the parameters' units;
+    ``poses``: ``(n, dof)`` operational coordinates (SI)."""
+
+    def __init__(
+        self,
+        path: Union[str, PathLike[str]],
+        parameters: Sequence[DesignParameterSpec],
+        poses: ArrayLike,
+        mode: int = 0,
+    ) -> None:
+        """The family of a TOML description file with 2, 3 or 6 operational coordinates."""
+    @staticmethod
+    def from_toml(
+        text: str,
+        parameters: Sequence[DesignParameterSpec],
+        poses: ArrayLike,
+        mode: int = 0,
+    ) -> DescribedFamily:
+        """The family of the text of a TOML description (at most 1 MiB)."""
+    @property
+    def name(self) -> str:
+        """The file's path, or the description's name for ``from_toml``."""
+    @property
+    def dof(self) -> int: ...
+    @property
+    def dimension(self) -> int: ...
+    @property
+    def parameter_names(self) -> List[str]: ...
+    @property
+    def description_values(self) -> FloatArray:
+        """The description's values of the design parameters (the shipped design)."""
+    @property
+    def bounds(self) -> Tuple[FloatArray, FloatArray]: ...
+    @property
+    def objectives(self) -> List[Tuple[str, str, str]]:
+        """``[("mass", "kg", "minimize"), ("k_t_min", "N/m", "maximize")]``."""
+    @property
+    def constraint_names(self) -> List[str]: ...
+    def evaluate(self, population: ArrayLike, strict: bool = False) -> Dict[str, object]:
+        """``objectives (n, 2)`` (kg, N/m), ``unreached (n,)`` (poses), ``ok``, ``errors``;
+        ``strict=True`` raises ``DesignError`` for the first failed row."""
+    def assess(self, population: ArrayLike, strict: bool = False) -> Dict[str, object]:
+        """``objectives (n, 2)``, ``constraints (n, 1)``, ``assessed``, ``feasible``,
+        ``infeasibility``."""
+    def run_nsga2(self, pop_size: int, generations: int, seed: int) -> Dict[str, object]:
+        """pkm-moo's NSGA-II: ``front_x``, ``front_objectives`` (kg, N/m),
+        ``front_constraints``, ``n_evaluations``, ``n_failed``."""
 
 class OrthoglidePlacement:
     """The Orthoglide 3-axis placement of a rectangle (sec. 4.3.2)."""

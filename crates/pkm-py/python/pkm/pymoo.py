@@ -4,13 +4,15 @@ pymoo is an optional dependency (``pip install pymoo``, or the extra ``pkm[pymoo
 pkm`` never imports it; importing this module does, and raises ImportError without it.
 
 ``PkmProblem(evaluator)`` wraps ``pkm.Prr3Study`` (the 3-PRR synthesis 2.55: objectives as the
-study declares them, constraints g1-g6/g7) or ``pkm.OrthoglidePlacement`` (the placement
-4.29-4.30: E_t, I_delta_f, I_f, tau_max and the 12 constraints of 4.20). ``_evaluate`` sends the
-whole population to one vectorized Rust call. pymoo minimizes: maximized objectives (the
-workspace radius R_w) are negated in ``F``; ``physical(F)`` undoes it. Constraints are the
-normalized ``g <= 0`` of pkm, pymoo's convention. A design or placement that cannot be
-evaluated at all gets ``F = G = UNEVALUATED`` (a huge finite value: infeasible, ranked last),
-as pkm-moo ranks a failed individual last.
+study declares them, constraints g1-g6/g7), ``pkm.DescribedFamily`` (the mass of a described
+mechanism against its worst translational stiffness, constraint: poses reached) or
+``pkm.OrthoglidePlacement`` (the placement 4.29-4.30: E_t, I_delta_f, I_f, tau_max and the 12
+constraints of 4.20). ``_evaluate`` sends the whole population to one vectorized Rust call.
+pymoo minimizes: maximized objectives (the workspace radius R_w, the stiffness k_t_min) are
+negated in ``F``; ``physical(F)`` undoes it. Constraints are the normalized ``g <= 0`` of pkm,
+pymoo's convention. A design or placement that cannot be evaluated at all gets ``F = G =
+UNEVALUATED`` (a huge finite value: infeasible, ranked last), as pkm-moo ranks a failed
+individual last.
 """
 
 import numpy as np
@@ -22,7 +24,7 @@ except ImportError as e:  # pragma: no cover - exercised without pymoo only
         "pkm.pymoo needs pymoo: pip install pymoo (or the extra pkm[pymoo])"
     ) from e
 
-from ._pkm import OrthoglidePlacement, Prr3Study
+from ._pkm import DescribedFamily, OrthoglidePlacement, Prr3Study
 
 #: ``F`` and ``G`` of a row that could not be evaluated.
 UNEVALUATED = 1e30
@@ -37,13 +39,14 @@ PLACEMENT_OBJECTIVES = [
 
 
 class PkmProblem(Problem):
-    """pymoo problem of a ``Prr3Study`` or an ``OrthoglidePlacement``, vectorized.
+    """pymoo problem of a ``Prr3Study``, a ``DescribedFamily`` or an
+    ``OrthoglidePlacement``, vectorized.
 
     ``objectives`` selects objective columns of a placement (default: all four).
     """
 
     def __init__(self, evaluator, objectives=None):
-        if isinstance(evaluator, Prr3Study):
+        if isinstance(evaluator, (Prr3Study, DescribedFamily)):
             specs = evaluator.objectives
             n_constr = len(evaluator.constraint_names)
             columns = list(range(len(specs)))
@@ -53,7 +56,8 @@ class PkmProblem(Problem):
             n_constr = evaluator.constraint_count
         else:
             raise TypeError(
-                f"PkmProblem wraps pkm.Prr3Study or pkm.OrthoglidePlacement, not {type(evaluator)!r}"
+                "PkmProblem wraps pkm.Prr3Study, pkm.DescribedFamily or pkm.OrthoglidePlacement, "
+                f"not {type(evaluator)!r}"
             )
         self.evaluator = evaluator
         self.specs = specs
@@ -66,7 +70,7 @@ class PkmProblem(Problem):
 
     def _evaluate(self, x, out, *args, **kwargs):
         x = np.atleast_2d(np.asarray(x, dtype=float))
-        if isinstance(self.evaluator, Prr3Study):
+        if isinstance(self.evaluator, (Prr3Study, DescribedFamily)):
             r = self.evaluator.assess(x)
             valid = r["assessed"]
         else:
