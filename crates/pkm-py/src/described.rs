@@ -58,9 +58,30 @@ fn synthesis<const N: usize>(
     Ok(Synthesis::new(Family::new(model, parameters, poses, mode)?))
 }
 
-/// The design parameters `(name, lower, upper)` checked: finite bounds in order, each name
-/// once (whether the description has them is the Rust family's check).
-fn design_parameters(parameters: Vec<(String, f64, f64)>) -> PyResult<Vec<DesignParameter>> {
+/// The design parameters, each a sequence `(name, lower, upper)` (a tuple or a list, as JSON
+/// gives them), checked: finite bounds in order, each name once (whether the description has
+/// them is the Rust family's check).
+fn design_parameters(items: &[Bound<'_, PyAny>]) -> PyResult<Vec<DesignParameter>> {
+    let parameters = items
+        .iter()
+        .enumerate()
+        .map(|(i, item)| {
+            let wrong = || {
+                error::input(format!(
+                    "parameters[{i}] must be (name, lower, upper): a str and two floats"
+                ))
+            };
+            let parts: Vec<Bound<'_, PyAny>> = item.extract().map_err(|_| wrong())?;
+            match parts.as_slice() {
+                [name, lower, upper] => Ok((
+                    name.extract::<String>().map_err(|_| wrong())?,
+                    lower.extract::<f64>().map_err(|_| wrong())?,
+                    upper.extract::<f64>().map_err(|_| wrong())?,
+                )),
+                _ => Err(wrong()),
+            }
+        })
+        .collect::<PyResult<Vec<_>>>()?;
     for (i, (name, lower, upper)) in parameters.iter().enumerate() {
         let at = format!("parameters[{i}] ({name:?})");
         if !(lower.is_finite() && upper.is_finite()) {
@@ -88,7 +109,7 @@ fn design_parameters(parameters: Vec<(String, f64, f64)>) -> PyResult<Vec<Design
 /// mode=0)` reads the TOML description file `path` (as `Mechanism.from_file`),
 /// `DescribedFamily.from_toml(text, ...)` its text.
 ///
-/// `parameters` is a list of `(name, lower, upper)`: the design variables, named parameters of
+/// `parameters` is a list of `(name, lower, upper)` (tuples or lists): the design variables, named parameters of
 /// the description with their bounds (in the parameter's unit, m or rad for lengths and
 /// angles). `poses` is an `(n, dof)` array of the poses (the description's operational
 /// coordinates, SI) at which a design is assessed in working mode `mode`. The objectives are
@@ -119,7 +140,7 @@ impl DescribedFamily {
     fn from_model(
         model: ChainModel,
         name: String,
-        parameters: Vec<(String, f64, f64)>,
+        parameters: &[Bound<'_, PyAny>],
         poses: &ArrayArg<'_>,
         mode: u32,
     ) -> PyResult<Self> {
@@ -174,12 +195,12 @@ impl DescribedFamily {
     #[pyo3(signature = (path, parameters, poses, mode = 0))]
     fn new(
         path: PathBuf,
-        parameters: Vec<(String, f64, f64)>,
+        parameters: Vec<Bound<'_, PyAny>>,
         poses: ArrayArg<'_>,
         mode: u32,
     ) -> PyResult<Self> {
         let model = ChainModel::from_toml_file(&path).map_err(error::kinematics)?;
-        Self::from_model(model, path.display().to_string(), parameters, &poses, mode)
+        Self::from_model(model, path.display().to_string(), &parameters, &poses, mode)
     }
 
     /// The family of the TOML description `text` (at most 1 MiB, as a file); the other
@@ -188,7 +209,7 @@ impl DescribedFamily {
     #[pyo3(signature = (text, parameters, poses, mode = 0))]
     fn from_toml(
         text: &str,
-        parameters: Vec<(String, f64, f64)>,
+        parameters: Vec<Bound<'_, PyAny>>,
         poses: ArrayArg<'_>,
         mode: u32,
     ) -> PyResult<Self> {
@@ -203,7 +224,7 @@ impl DescribedFamily {
             .and_then(ChainModel::new)
             .map_err(error::kinematics)?;
         let name = model.description().name.clone();
-        Self::from_model(model, name, parameters, &poses, mode)
+        Self::from_model(model, name, &parameters, &poses, mode)
     }
 
     /// The description file's path, or the description's name for `from_toml`.

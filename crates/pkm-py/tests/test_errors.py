@@ -139,6 +139,11 @@ def test_described_family_input_is_checked(tmp_path):
         described([("l2", 0.25, 0.35), ("r_1", 0.02, 0.01)])
     with pytest.raises(pkm.InputError, match=r'parameters\[1\] \("l2"\): given twice'):
         described([("l2", 0.25, 0.35), ("l2", 0.2, 0.3)])
+    for bad in (("l2", 0.25), "l2", (0.25, 0.3, 0.35), ("l2", "a", 0.3)):
+        with pytest.raises(pkm.InputError, match=r"parameters\[0\] must be \(name, lower, upper\)"):
+            described([bad])
+    # lists serve as well as tuples (JSON gives lists)
+    assert described([["l2", 0.25, 0.35]]).parameter_names == ["l2"]
     # poses: the description's dof, finite, at least one
     with pytest.raises(pkm.InputError, match=r"poses must have shape \(n, 3\), got shape \[2, 2\]"):
         described(poses=np.zeros((2, 2)))

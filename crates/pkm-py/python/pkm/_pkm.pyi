@@ -142,7 +142,8 @@ class Prr3Study:
         """pkm-moo's NSGA-II: ``front_x``, ``front_objectives`` (physical), ``front_constraints``,
         ``n_evaluations``, ``n_failed``."""
 
-DesignParameterSpec = Tuple[str, float, float]
+DesignParameterSpec = Union[Tuple[str, float, float], Sequence[Union[str, float]]]
+"""``(name, lower, upper)``, a tuple or a list (as JSON gives it)."""
 
 class DescribedFamily:
     """The synthesis of a described mechanism over named parameters of its description:
