@@ -4,6 +4,9 @@
 //! * `chain_prr3/ik_j_kappa` vs `chain_prr3/hand_ik_j_kappa`: IK + `J` + `1/kappa` of the
 //!   normalized Jacobian of the chain 3-PRR and of `Prr3` (target: within 3x);
 //! * `chain_gough_stewart/ik_j`: one IK + Jacobian of the 6-UPS (target: under 2 us);
+//! * `chain_passive/*`: the passive joints of every leg at an assembled configuration
+//!   (`ChainMechanism::leg_coordinates`), closed form (Paden-Kahan) against the generic
+//!   numeric solver (`ChainModel::without_closed_forms`), per mechanism;
 //! * `chain_fk/*`: forward kinematics with every assembly mode found, per mechanism, and
 //!   `chain_fk/wrist_hand`, the hand-written `SphericalWrist`'s closed form, for the wrist's.
 //!
@@ -82,6 +85,42 @@ fn gough_stewart(c: &mut Criterion) {
     });
 }
 
+fn passive(c: &mut Criterion) {
+    let mut group = c.benchmark_group("chain_passive");
+    macro_rules! passive {
+        ($name:literal, $n:literal, $mode:expr) => {
+            let closed = chain::<$n>($name);
+            let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(concat!(
+                "../../examples/mechanisms/",
+                $name,
+                ".toml"
+            ));
+            let generic = ChainMechanism::<$n>::new(
+                ChainModel::from_toml_file(&path)
+                    .expect("valid description")
+                    .without_closed_forms(),
+            )
+            .expect("right dimension");
+            let home = Vector::<$n>::from_column_slice(closed.model().home());
+            let q = closed
+                .inverse_kinematics(&home, WorkingMode($mode))
+                .expect("home reached");
+            group.bench_function(concat!($name, "/closed_form"), |b| {
+                b.iter(|| black_box(closed.leg_coordinates(black_box(&home), black_box(&q))))
+            });
+            group.bench_function(concat!($name, "/numeric"), |b| {
+                b.iter(|| black_box(generic.leg_coordinates(black_box(&home), black_box(&q))))
+            });
+        };
+    }
+    passive!("prr3", 3, 0);
+    passive!("orthoglide", 3, 0);
+    passive!("delta", 3, 0);
+    passive!("gough_stewart", 6, 63);
+    passive!("wrist", 2, 1);
+    group.finish();
+}
+
 fn forward(c: &mut Criterion) {
     let mut group = c.benchmark_group("chain_fk");
     group.sample_size(10);
@@ -119,5 +158,5 @@ fn forward(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, prr3, gough_stewart, forward);
+criterion_group!(benches, prr3, gough_stewart, passive, forward);
 criterion_main!(benches);

@@ -234,18 +234,16 @@ impl<const N: usize> ChainStiffness<N> {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
         let model = self.robot.model();
-        let coordinates = self.robot.leg_coordinates(x, q)?;
-        let pose = model.space().pose(x.as_slice());
-        let origin = pose.translation.vector;
+        let frames = self.robot.leg_frames(x, q)?;
+        let origin = model.space().pose(x.as_slice()).translation.vector;
         let scale = model.characteristic_length();
         let mut legs = Vec::with_capacity(N);
-        for (i, (leg, qc)) in model.legs().iter().zip(&coordinates).enumerate() {
-            let residual = leg.closure_error(qc, &(pose * leg.attachment())).norm();
+        for (i, (leg, at)) in model.legs().iter().zip(&frames).enumerate() {
+            let residual = at.closure_error.norm();
             if residual.is_nan() || residual > ASSEMBLED * scale {
                 return Err(StiffnessError::NotAssembled { leg: i, residual });
             }
-            let (pre, end) = leg.frames(qc);
-            legs.push(self.leg_parts(i, leg, qc, &pre, &end, &origin)?);
+            legs.push(self.leg_parts(i, leg, &at.coordinates, &at.joints, &at.end, &origin)?);
         }
         Ok((legs, origin))
     }

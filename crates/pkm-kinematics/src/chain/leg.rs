@@ -514,8 +514,12 @@ impl Leg {
     #[must_use]
     pub fn closure_error(&self, q: &LegCoordinates, target: &Isometry3<f64>) -> Twist {
         let (_, end) = self.frames(q);
-        let r = self.residual(&end, target, 1.0);
-        Twist::new(r[0], r[1], r[2], r[3], r[4], r[5])
+        self.frame_error(&end, target)
+    }
+
+    /// [`closure_error`](Self::closure_error) of the leg's end frame `end`.
+    pub(crate) fn frame_error(&self, end: &Isometry3<f64>, target: &Isometry3<f64>) -> Twist {
+        self.residual(end, target, 1.0)
     }
 
     /// Damped Gauss-Newton (Levenberg-Marquardt) on the closure of the leg against `target`,

@@ -58,9 +58,19 @@ const FK_STARTS_PER_DOF: usize = 32;
 ///   closed form; the others by
 ///   damped Gauss-Newton on the closure from a fixed sequence of starts (all coordinates 0,
 ///   then each angle at `pi/2`, `-pi/2`, `pi`) until a solution of the requested sign
-///   converges (residual below 1e-10). Passive coordinates are solved the same way with the
-///   actuator fixed; of two equivalent solutions (the two crosses of a universal joint) the
-///   first found is returned, so they may switch where both are equally far from the starts.
+///   converges (residual below 1e-10).
+/// * Passive coordinates (actuator fixed): in closed form for the legs whose passive joints
+///   split into at most two that place the leg's end point about one pivot and at most two
+///   revolutes about the end point (every shipped leg; see
+///   [`Leg::has_closed_form_passive`](super::Leg::has_closed_form_passive)), by the
+///   sub-problems of Paden and Kahan (Murray, Li and Sastry 1994, sec. 3.3.2); of the two
+///   solutions of a pair of pivot joints (the two crosses of a universal joint, a
+///   parallelogram turned over) the one of least `phi_1^2 + phi_2^2`. Otherwise, and where
+///   that result does not close the leg (a configuration that is not assembled), by the
+///   damped Gauss-Newton above from the same starts with the actuator fixed: of two
+///   equivalent solutions the first found is returned. Both pick the same solution on every
+///   shipped leg but the Gough-Stewart's universal joints when the strut turns by about `pi`
+///   (tested), so passive joints may switch where two solutions are about equally far.
 /// * Rates and accelerations of every joint: [`ChainMechanism::leg_rates`],
 ///   [`ChainMechanism::leg_accelerations`] (spatial twists and their Lie-bracket derivatives).
 /// * Forward kinematics: for a planar mechanism whose three legs have closed forms (3-PRR,
@@ -168,6 +178,31 @@ impl<const N: usize> ChainMechanism<N> {
         let l = self.model.characteristic_length();
         Ok(std::array::from_fn(|i| {
             self.model.legs()[i].passive(&targets[i], q[i], l)
+        }))
+    }
+
+    /// The coordinates of every leg at the configuration `(x, q)`, as
+    /// [`leg_coordinates`](Self::leg_coordinates) gives them, with the frames of each leg
+    /// there and its closure error against the platform: what a model built on the legs'
+    /// joints (stiffness, drawings) needs, without evaluating the legs' frames again.
+    ///
+    /// # Errors
+    /// [`KinematicsError::NonFinite`].
+    pub fn leg_frames(&self, x: &Vector<N>, q: &Vector<N>) -> Result<[LegFrames; N]> {
+        ensure_finite("pose", x.as_slice())?;
+        ensure_finite("joint position", q.as_slice())?;
+        let platform = self.platform(x);
+        let l = self.model.characteristic_length();
+        Ok(std::array::from_fn(|i| {
+            let leg = &self.model.legs()[i];
+            let target = &platform.targets[i];
+            let (coordinates, joints, end) = leg.passive_frames(target, q[i], l);
+            LegFrames {
+                coordinates,
+                joints,
+                end,
+                closure_error: leg.frame_error(&end, target),
+            }
         }))
     }
 
@@ -404,6 +439,22 @@ impl<const N: usize> ChainMechanism<N> {
             *x
         }
     }
+}
+
+/// One leg at a configuration ([`ChainMechanism::leg_frames`]), base frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegFrames {
+    /// The leg's coordinates (m, rad).
+    pub coordinates: LegCoordinates,
+    /// The frame of each coordinate's joint before its motion (unused ones the identity), as
+    /// [`Leg::frames`](super::Leg::frames) gives them.
+    pub joints: [Isometry3<f64>; MAX_LEG_COORDINATES],
+    /// The leg's end frame.
+    pub end: Isometry3<f64>,
+    /// The closure error `(dtheta; dp)` (rad, m) of the end frame against the platform frame of
+    /// the leg's attachment, as [`Leg::closure_error`](super::Leg::closure_error) gives it:
+    /// zero when the leg is assembled.
+    pub closure_error: nalgebra::Vector6<f64>,
 }
 
 /// The motion of a [`ChainMechanism`] at one state ([`ChainMechanism::motion`]), base frame.

@@ -92,5 +92,5 @@ pub use link::{
     BeamDescription, Link, LinkBeam, LinkDescription, MaterialDescription, MaterialProperties,
     MaterialValues, ParallelogramBars, Section, SectionDescription,
 };
-pub use mechanism::{ChainMechanism, ChainMotion};
+pub use mechanism::{ChainMechanism, ChainMotion, LegFrames};
 pub use model::{ChainModel, MAX_DESCRIPTION_BYTES, MAX_LEG_COORDINATES};
