@@ -667,14 +667,12 @@ impl Leg {
         actuated: f64,
         l: f64,
     ) -> (LegCoordinates, [Isometry3<f64>; MAX], Isometry3<f64>) {
-        if let Some(q) = self
+        if let Some((q, pre, end)) = self
             .passive_form
             .and_then(|form| form.solve(self, target, actuated))
+            .filter(|(_, _, end)| self.residual(end, target, l).norm() <= 1e-10)
         {
-            let (pre, end) = self.frames(&q);
-            if self.residual(&end, target, l).norm() <= 1e-10 {
-                return (q, pre, end);
-            }
+            return (q, pre, end);
         }
         let q = self.passive_numeric(target, actuated, l);
         let (pre, end) = self.frames(&q);

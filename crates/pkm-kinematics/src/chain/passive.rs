@@ -85,30 +85,56 @@ fn two_rotations_onto(
     Some([solution(gamma), solution(-gamma)])
 }
 
+/// The frames of a leg walked from its base, coordinate after coordinate.
+struct Walk {
+    /// The joint frame of coordinate `next` (the end frame once every coordinate is walked).
+    frame: Isometry3<f64>,
+    next: usize,
+    /// The joint frames of the coordinates walked so far.
+    pre: [Isometry3<f64>; super::MAX_LEG_COORDINATES],
+}
+
+impl Walk {
+    fn new(leg: &Leg) -> Self {
+        Self {
+            frame: leg.base,
+            next: 0,
+            pre: [Isometry3::identity(); super::MAX_LEG_COORDINATES],
+        }
+    }
+
+    /// Walks over the coordinates before `to` at the values `q`.
+    fn to(&mut self, leg: &Leg, q: &LegCoordinates, to: usize) {
+        while self.next < to {
+            let c = &leg.coordinates[self.next];
+            self.pre[self.next] = self.frame;
+            self.frame = self.frame * c.motion.transform(q[self.next]) * c.after;
+            self.next += 1;
+        }
+    }
+}
+
 impl ClosedPassive {
     /// The coordinates of `leg` with the actuated one at `actuated` and the passive ones in
-    /// closed form for the end frame `target` (not checked: see [`Leg`]).
+    /// closed form for the end frame `target` (not checked: see [`Leg`]), with the joint
+    /// frames and the end frame there (as [`Leg::frames`] gives them).
     pub(crate) fn solve(
         &self,
         leg: &Leg,
         target: &Isometry3<f64>,
         actuated: f64,
-    ) -> Option<LegCoordinates> {
+    ) -> Option<(
+        LegCoordinates,
+        [Isometry3<f64>; super::MAX_LEG_COORDINATES],
+        Isometry3<f64>,
+    )> {
         let mut q = leg.coordinates_from(&[]);
         q.values_mut()[leg.actuated] = actuated;
-        // the frames are walked from the base with the values known so far
-        let walk = |q: &LegCoordinates, frame: Isometry3<f64>, from: usize, to: usize| {
-            (from..to).fold(frame, |f, k| {
-                let c = &leg.coordinates[k];
-                f * c.motion.transform(q[k]) * c.after
-            })
-        };
-        let mut frame = leg.base;
-        let mut next = 0;
+        let mut walk = Walk::new(leg);
         if self.pivots > 0 {
             let first = self.pivot[0];
-            frame = walk(&q, frame, 0, first);
-            next = first;
+            walk.to(leg, &q, first);
+            let frame = walk.frame;
             let v = frame
                 .inverse_transform_vector(&(target.translation.vector - frame.translation.vector));
             let u = self.arm.0 + self.arm.1 * actuated;
@@ -124,10 +150,11 @@ impl ClosedPassive {
         }
         if self.orients > 0 {
             let first = self.orient[0];
-            let frame = walk(&q, frame, next, first);
+            walk.to(leg, &q, first);
             let last = &leg.coordinates[self.orient[self.orients - 1]];
             // the rotation left for the orientation group, before its last fixed placement
-            let rest = frame.rotation.inverse() * target.rotation * last.after.rotation.inverse();
+            let rest =
+                walk.frame.rotation.inverse() * target.rotation * last.after.rotation.inverse();
             let axis = |k: usize| match leg.coordinates[k].motion {
                 Motion::Revolute(axis) => Some(axis),
                 _ => None,
@@ -146,7 +173,8 @@ impl ClosedPassive {
                 q.values_mut()[second] = wrap(psi2);
             }
         }
-        Some(q)
+        walk.to(leg, &q, leg.coordinate_count());
+        Some((q, walk.pre, walk.frame))
     }
 }
 
@@ -232,11 +260,16 @@ pub(crate) fn recognize(leg: &Leg, l: f64) -> Option<ClosedPassive> {
     // the closed form must close the leg where the leg is assembled
     let closes = samples(leg, l).all(|q| {
         let (_, target) = leg.frames(&q);
-        form.solve(leg, &target, q[a]).is_some_and(|solved| {
-            let e = leg.closure_error(&solved, &target);
-            let (rot, pos) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
-            pos <= 1e-9 * l && (leg.spherical_end || rot <= 1e-9)
-        })
+        form.solve(leg, &target, q[a])
+            .is_some_and(|(solved, pre, end)| {
+                // the frames walked are the leg's at the solution
+                if (pre, end) != leg.frames(&solved) {
+                    return false;
+                }
+                let e = leg.closure_error(&solved, &target);
+                let (rot, pos) = (e.fixed_rows::<3>(0).norm(), e.fixed_rows::<3>(3).norm());
+                pos <= 1e-9 * l && (leg.spherical_end || rot <= 1e-9)
+            })
     });
     closes.then_some(form)
 }
