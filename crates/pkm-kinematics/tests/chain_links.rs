@@ -52,7 +52,7 @@ fn links_are_evaluated_in_si_units_with_default_beam_ends() {
         let bar = leg.link(1).unwrap().beams[0];
         // the default end is the next joint's origin, L along x
         assert!((bar.to - nalgebra::Vector3::new(0.620, 0.0, 0.0)).norm() < 1e-15);
-        assert_eq!(bar.section, Section::Circle { radius: 0.026 });
+        assert_eq!(bar.section, Section::SolidCircle { radius: 0.026 });
         assert_eq!(bar.material, MaterialProperties::STEEL);
         assert!(bar.section_y.dot(&(bar.to - bar.from)).abs() < 1e-15);
         // the platform link's beam ends at the platform origin: length r

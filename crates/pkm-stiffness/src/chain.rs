@@ -50,7 +50,7 @@
 
 use nalgebra::{Isometry3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 use pkm_kinematics::chain::{
-    ChainMechanism, Leg as ChainLeg, LegCoordinates, Link, LinkBeam, Motion, Section,
+    ChainMechanism, Leg as ChainLeg, LegCoordinates, Link, LinkBeam, Motion,
 };
 use pkm_kinematics::{Mechanism, Vector, WorkingMode};
 
@@ -59,7 +59,7 @@ use crate::beam::Beam;
 use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
-use crate::section::{CrossSection, SectionShape};
+use crate::section::CrossSection;
 use crate::vjm::{
     JointAxis, Leg as VjmLeg, LegElement, VjmModel, smallest_relative_eigenvalue, spring_jacobian,
 };
@@ -76,24 +76,6 @@ const ASSEMBLED: f64 = 1e-8;
 const DEPENDENT: f64 = 1e-5;
 /// Most passive twists [`leg_stiffness`] takes (more: the generic path).
 const MAX_PASSIVE: usize = 12;
-
-impl TryFrom<Section> for CrossSection {
-    type Error = StiffnessError;
-
-    fn try_from(section: Section) -> Result<Self> {
-        Self::new(match section {
-            Section::Circle { radius } => SectionShape::SolidCircle { radius },
-            Section::Tube {
-                outer_radius,
-                inner_radius,
-            } => SectionShape::Tube {
-                outer_radius,
-                inner_radius,
-            },
-            Section::Rectangle { width, height } => SectionShape::Rectangle { width, height },
-        })
-    }
-}
 
 /// A beam of the structure at a configuration (base frame).
 #[derive(Clone, Copy, Debug)]

@@ -1,35 +1,12 @@
 //! Cross-sections of beams: area, second moments of area, torsion constant.
 
 use crate::error::{Result, StiffnessError};
-use pkm_kinematics::ParameterError;
-use pkm_kinematics::ensure_length;
 
 /// The shape and dimensions of a beam cross-section, in the beam's local frame: `x` along the
-/// beam axis, `y` and `z` the principal axes of the section.
-#[derive(Clone, Copy, Debug, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
-#[cfg_attr(feature = "serde", serde(deny_unknown_fields))]
-pub enum SectionShape {
-    /// Solid circle of radius `radius` (m): the thesis' `r_j` and `r_p` (sec. 2.3.5).
-    SolidCircle {
-        /// Radius (m).
-        radius: f64,
-    },
-    /// Circular tube (m): `0 < inner < outer`.
-    Tube {
-        /// Outer radius (m).
-        outer_radius: f64,
-        /// Inner radius (m).
-        inner_radius: f64,
-    },
-    /// Solid rectangle: side `width` along local `y`, side `height` along local `z` (m).
-    Rectangle {
-        /// Side along `y` (m), which resists bending in the `x-y` plane.
-        width: f64,
-        /// Side along `z` (m), which resists bending in the `x-z` plane.
-        height: f64,
-    },
-}
+/// beam axis, `y` and `z` the principal axes of the section. It is the section of the
+/// mechanism descriptions, [`pkm_kinematics::chain::Section`], under the name this crate has
+/// always used: one type, so a described beam's section needs no conversion.
+pub use pkm_kinematics::chain::Section as SectionShape;
 
 /// A validated cross-section with its properties.
 ///
@@ -84,36 +61,28 @@ impl CrossSection {
     /// [`StiffnessError::Parameter`] if a dimension is not finite and positive, or if
     /// a tube's inner radius is not smaller than its outer radius.
     pub fn new(shape: SectionShape) -> Result<Self> {
-        let pi = std::f64::consts::PI;
-        let (area, i_y, i_z, torsion_constant) = match shape {
-            SectionShape::SolidCircle { radius } => {
-                let r = ensure_length("radius", radius)?;
-                let i = pi * r.powi(4) / 4.0;
-                (pi * r * r, i, i, 2.0 * i)
+        let shape = shape.check()?;
+        let area = shape.area();
+        let (i_y, i_z, torsion_constant) = match shape {
+            SectionShape::SolidCircle { radius: r } => {
+                let i = std::f64::consts::PI * r.powi(4) / 4.0;
+                (i, i, 2.0 * i)
             }
             SectionShape::Tube {
-                outer_radius,
-                inner_radius,
+                outer_radius: ro,
+                inner_radius: ri,
             } => {
-                let ro = ensure_length("outer_radius", outer_radius)?;
-                let ri = ensure_length("inner_radius", inner_radius)?;
-                if ri >= ro {
-                    return Err(StiffnessError::Parameter(ParameterError {
-                        name: "inner_radius",
-                        value: ri,
-                        reason: "must be smaller than the outer radius",
-                    }));
-                }
-                let i = pi * (ro.powi(4) - ri.powi(4)) / 4.0;
-                (pi * (ro * ro - ri * ri), i, i, 2.0 * i)
+                let i = std::f64::consts::PI * (ro.powi(4) - ri.powi(4)) / 4.0;
+                (i, i, 2.0 * i)
             }
-            SectionShape::Rectangle { width, height } => {
-                let w = ensure_length("width", width)?;
-                let h = ensure_length("height", height)?;
+            SectionShape::Rectangle {
+                width: w,
+                height: h,
+            } => {
                 let (a, b) = if w >= h { (w, h) } else { (h, w) };
                 let ratio = b / a;
                 let j = a * b.powi(3) * (1.0 / 3.0 - 0.21 * ratio * (1.0 - ratio.powi(4) / 12.0));
-                (w * h, w * h.powi(3) / 12.0, h * w.powi(3) / 12.0, j)
+                (w * h.powi(3) / 12.0, h * w.powi(3) / 12.0, j)
             }
         };
         Ok(Self {

@@ -49,3 +49,29 @@ fn a_vjm_model_deserializes_through_its_constructor() {
     let e = serde_json::from_value::<VjmModel>(apart).unwrap_err();
     assert!(e.to_string().contains("leg 1"), "{e}");
 }
+
+#[test]
+fn a_cross_section_keeps_its_serialized_form_and_deserializes_through_its_constructor() {
+    use pkm_stiffness::{CrossSection, SectionShape};
+    // the form written before `SectionShape` became the descriptions' section type
+    let written = json!({ "Tube": { "outer_radius": 0.03, "inner_radius": 0.02 } });
+    let section = serde_json::from_value::<CrossSection>(written.clone()).unwrap();
+    assert_eq!(
+        section.shape(),
+        SectionShape::Tube {
+            outer_radius: 0.03,
+            inner_radius: 0.02
+        }
+    );
+    assert_eq!(serde_json::to_value(section).unwrap(), written);
+    let circle = json!({ "SolidCircle": { "radius": 0.026 } });
+    let section = serde_json::from_value::<CrossSection>(circle.clone()).unwrap();
+    assert_eq!(serde_json::to_value(section).unwrap(), circle);
+    // an inner radius above the outer one: refused by the constructor, naming it
+    let bad = json!({ "Tube": { "outer_radius": 0.02, "inner_radius": 0.03 } });
+    let e = serde_json::from_value::<CrossSection>(bad).unwrap_err();
+    assert!(e.to_string().contains("inner_radius"), "{e}");
+    // an unknown field
+    let typo = json!({ "SolidCircle": { "radius": 0.026, "radiu": 0.01 } });
+    assert!(serde_json::from_value::<CrossSection>(typo).is_err());
+}

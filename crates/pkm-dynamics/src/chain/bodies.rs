@@ -93,7 +93,7 @@ pub(crate) fn link_body(link: &Link, which: ChainBody) -> Result<Option<RigidBod
 fn beam_body(beam: &LinkBeam) -> Result<(RigidBody, Isometry3<f64>)> {
     let length = beam.length();
     let (area, moments) = match beam.section {
-        Section::Circle { radius } => {
+        Section::SolidCircle { radius } => {
             let r2 = radius * radius;
             let t = (3.0 * r2 + length * length) / 12.0;
             (PI * r2, [0.5 * r2, t, t])

@@ -202,30 +202,102 @@ impl LinkBeam {
     }
 }
 
-/// A cross-section with its dimensions evaluated (m); checked: positive dimensions within
-/// [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M), a tube's inner radius below its
-/// outer one.
+/// The shape and dimensions of a beam cross-section (m), in the beam's frame: `x` along the
+/// beam axis, `y` and `z` the principal axes of the section.
+///
+/// The one section type of the workspace: a [`ChainModel`](super::ChainModel) evaluates a
+/// [`SectionDescription`] into it (checked, see [`Section::check`]); pkm-stiffness
+/// re-exports it as `SectionShape` and adds the properties its beams need (second moments
+/// of area, torsion constant: `CrossSection`), pkm-dynamics gives a beam's inertia from it.
+///
+/// With the `serde` feature it is written as the variant name with its fields
+/// (`{ SolidCircle = { radius = 0.01 } }` in TOML); a description's sections are written as a
+/// [`SectionDescription`] (`shape = "circle"`) instead, whose dimensions may be formulas.
+///
+/// # Example
+/// ```
+/// use pkm_kinematics::chain::Section;
+/// let s = Section::Tube { outer_radius: 0.03, inner_radius: 0.02 }.check()?;
+/// assert!((s.area() - std::f64::consts::PI * (0.03f64.powi(2) - 0.02f64.powi(2))).abs() < 1e-15);
+/// assert!(Section::Tube { outer_radius: 0.02, inner_radius: 0.03 }.check().is_err());
+/// # Ok::<(), pkm_kinematics::ParameterError>(())
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(
+    feature = "serde",
+    derive(serde::Serialize, serde::Deserialize),
+    serde(deny_unknown_fields)
+)]
 pub enum Section {
-    /// Solid circle of radius `radius`.
-    Circle {
+    /// Solid circle of radius `radius` (m): the thesis' `r_j` and `r_p` (sec. 2.3.5).
+    SolidCircle {
         /// Radius (m).
         radius: f64,
     },
-    /// Circular tube.
+    /// Circular tube (m): `0 < inner_radius < outer_radius`.
     Tube {
         /// Outer radius (m).
         outer_radius: f64,
         /// Inner radius (m).
         inner_radius: f64,
     },
-    /// Solid rectangle.
+    /// Solid rectangle: side `width` along local `y`, side `height` along local `z` (m).
     Rectangle {
-        /// Side along `y` (m).
+        /// Side along `y` (m), which resists bending in the `x-y` plane.
         width: f64,
-        /// Side along `z` (m).
+        /// Side along `z` (m), which resists bending in the `x-z` plane.
         height: f64,
     },
+}
+
+impl Section {
+    /// The section if it is physical: every dimension within
+    /// [`LENGTH_DOMAIN_M`](crate::parameter::LENGTH_DOMAIN_M), a tube's inner radius below
+    /// its outer one.
+    ///
+    /// # Errors
+    /// A [`ParameterError`](crate::ParameterError) naming the dimension (`"radius"`,
+    /// `"outer_radius"`, `"inner_radius"`, `"width"` or `"height"`) and its value.
+    pub fn check(self) -> Result<Self, crate::ParameterError> {
+        use crate::parameter::ensure_length;
+        match self {
+            Self::SolidCircle { radius } => {
+                ensure_length("radius", radius)?;
+            }
+            Self::Tube {
+                outer_radius,
+                inner_radius,
+            } => {
+                ensure_length("outer_radius", outer_radius)?;
+                ensure_length("inner_radius", inner_radius)?;
+                if inner_radius >= outer_radius {
+                    return Err(crate::ParameterError {
+                        name: "inner_radius",
+                        value: inner_radius,
+                        reason: "must be smaller than the outer radius",
+                    });
+                }
+            }
+            Self::Rectangle { width, height } => {
+                ensure_length("width", width)?;
+                ensure_length("height", height)?;
+            }
+        }
+        Ok(self)
+    }
+
+    /// Area `A` of the section (m^2): `pi r^2`, `pi (r_o^2 - r_i^2)`, `width height`.
+    #[must_use]
+    pub fn area(&self) -> f64 {
+        match *self {
+            Self::SolidCircle { radius } => std::f64::consts::PI * radius * radius,
+            Self::Tube {
+                outer_radius,
+                inner_radius,
+            } => std::f64::consts::PI * (outer_radius * outer_radius - inner_radius * inner_radius),
+            Self::Rectangle { width, height } => width * height,
+        }
+    }
 }
 
 /// An isotropic material, evaluated and checked: moduli within

@@ -227,37 +227,30 @@ impl Evaluator<'_> {
         })
     }
 
+    /// The section `section`, evaluated and checked ([`Section::check`]).
     fn section(&self, section: &SectionDescription, at: At, field: &str) -> Result<Section> {
-        use crate::parameter::ensure_length;
-        let length =
-            |v: &Value, name: &str| self.checked(v, at, &format!("{field}.{name}"), ensure_length);
-        Ok(match section {
-            SectionDescription::Circle { radius } => Section::Circle {
+        let length = |v: &Value, name: &str| self.value(v, at, &format!("{field}.{name}"));
+        let section = match section {
+            SectionDescription::Circle { radius } => Section::SolidCircle {
                 radius: length(radius, "radius")?,
             },
             SectionDescription::Tube {
                 outer_radius,
                 inner_radius,
-            } => {
-                let (outer, inner) = (
-                    length(outer_radius, "outer_radius")?,
-                    length(inner_radius, "inner_radius")?,
-                );
-                if inner >= outer {
-                    return Err(at.error(
-                        &format!("{field}.inner_radius"),
-                        format!("{inner} is not below the outer radius {outer}"),
-                    ));
-                }
-                Section::Tube {
-                    outer_radius: outer,
-                    inner_radius: inner,
-                }
-            }
+            } => Section::Tube {
+                outer_radius: length(outer_radius, "outer_radius")?,
+                inner_radius: length(inner_radius, "inner_radius")?,
+            },
             SectionDescription::Rectangle { width, height } => Section::Rectangle {
                 width: length(width, "width")?,
                 height: length(height, "height")?,
             },
+        };
+        section.check().map_err(|e| {
+            at.error(
+                &format!("{field}.{}", e.name),
+                format!("{}: {}", e.value, e.reason),
+            )
         })
     }
 
