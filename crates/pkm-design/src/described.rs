@@ -29,7 +29,7 @@
 use pkm_kinematics::chain::{ChainMechanism, ChainModel, Link};
 use pkm_kinematics::{Mechanism, Vector, WorkingMode};
 use pkm_moo::{Sense, Variable};
-use pkm_stiffness::{ChainStiffness, CrossSection, StiffnessModel, stiffness_range};
+use pkm_stiffness::{ChainStiffness, StiffnessModel, stiffness_range};
 
 use crate::error::{DesignError, Result};
 use crate::synthesis::{Assessment, DesignFamily, ObjectiveSpec};
@@ -58,35 +58,28 @@ impl DesignParameter {
     }
 }
 
-/// The mass (kg) of a body: its lumped mass and its beams' (area x length x density).
-///
-/// # Errors
-/// [`DesignError::Stiffness`] for a section out of the stiffness crate's domains.
-fn body_mass(link: &Link) -> Result<f64> {
-    link.beams.iter().try_fold(link.mass, |mass, beam| {
-        let area = CrossSection::try_from(beam.section)?.area();
-        Ok(mass + area * beam.length() * beam.material.density)
-    })
-}
-
 /// The mass (kg) of every body of a description: the links of all legs, the two bars of each
-/// parallelogram, the legs' platform links and the platform body.
+/// parallelogram, the legs' platform links and the platform body, each its lumped mass and
+/// its beams' ([`Link::total_mass`], a beam's `density x area x length`, the masses of
+/// [`ChainDynamics`](pkm_dynamics::ChainDynamics) too).
 ///
 /// # Errors
-/// [`DesignError::Stiffness`] for a section out of the stiffness crate's domains.
+/// None today: a [`ChainModel`] checks its sections and materials when it is built, so
+/// every body has a mass. The `Result` stays so that a future check (a body this function
+/// cannot weigh) is not a breaking change.
 pub fn described_mass(model: &ChainModel) -> Result<f64> {
-    let mut mass = model.platform_body().map_or(Ok(0.0), body_mass)?;
+    let mut mass = model.platform_body().map_or(0.0, Link::total_mass);
     for leg in model.legs() {
         for joint in 0..leg.joint_count() {
             if let Some(link) = leg.link(joint) {
-                mass += body_mass(link)?;
+                mass += link.total_mass();
             }
             if let Some(bars) = leg.parallelogram_bars(joint) {
-                mass += 2.0 * body_mass(&bars.bar)?;
+                mass += 2.0 * bars.bar.total_mass();
             }
         }
         if let Some(link) = leg.platform_link() {
-            mass += body_mass(link)?;
+            mass += link.total_mass();
         }
     }
     Ok(mass)

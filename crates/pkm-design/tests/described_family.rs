@@ -157,3 +157,40 @@ fn a_description_without_sections_a_missing_mode_or_another_dof_is_refused() {
         .is_err()
     );
 }
+
+/// `described_mass` and the bodies of `ChainDynamics` weigh the same bodies: on every shipped
+/// description with bodies (`*_dynamics.toml`, `*_stiffness.toml`), the design objective
+/// equals the dynamics' moving mass (links, both bars of each parallelogram, platform links
+/// and platform).
+#[test]
+fn the_described_mass_is_the_moving_mass_of_the_chain_dynamics() {
+    use pkm_dynamics::{ChainDynamics, DynamicsError, Gravity};
+    let folder = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/mechanisms");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&folder)
+        .unwrap()
+        .map(|entry| entry.unwrap().path())
+        .filter(|path| {
+            let name = path.file_name().unwrap().to_string_lossy().into_owned();
+            name.ends_with("_dynamics.toml") || name.ends_with("_stiffness.toml")
+        })
+        .collect();
+    files.sort();
+    assert!(files.len() >= 7, "{files:?}");
+    for file in &files {
+        let model = ChainModel::from_toml_file(file).unwrap();
+        let mass = described_mass(&model).unwrap();
+        match ChainDynamics::<3>::new(ChainMechanism::new(model).unwrap(), Gravity::zero()) {
+            Ok(dynamics) => {
+                let moving = dynamics.moving_mass();
+                assert!(mass > 0.0, "{}", file.display());
+                assert!(
+                    (mass / moving - 1.0).abs() < 1e-12,
+                    "{}: described_mass {mass} kg, moving_mass {moving} kg",
+                    file.display()
+                );
+            }
+            Err(DynamicsError::NoInertia { .. }) => assert_eq!(mass, 0.0, "{}", file.display()),
+            Err(other) => panic!("{}: {other}", file.display()),
+        }
+    }
+}

@@ -2,8 +2,6 @@
 //! [`ChainModel`](pkm_kinematics::chain::ChainModel) made a [`RigidBody`], and the index that
 //! names them.
 
-use std::f64::consts::PI;
-
 use nalgebra::{Isometry3, Matrix3, Rotation3, Translation3, UnitQuaternion, Vector3};
 use pkm_kinematics::chain::{Link, LinkBeam, Section};
 
@@ -83,8 +81,9 @@ pub(crate) fn link_body(link: &Link, which: ChainBody) -> Result<Option<RigidBod
 }
 
 /// A uniform straight beam of length `L`, section area `S` and density `rho` (mass
-/// `m = rho S L`) in its frame (`x` along the beam, `y` along the section's `y`, centre at
-/// the origin), placed in the body frame. Moments about the centre (kg m^2):
+/// `m = rho S L`, [`LinkBeam::mass`]) in its frame (`x` along the beam, `y` along the
+/// section's `y`, centre at the origin), placed in the body frame. Moments about the centre
+/// (kg m^2):
 /// * circle of radius `r`: `I_x = m r^2 / 2`, `I_y = I_z = m (3 r^2 + L^2) / 12`;
 /// * tube of radii `r_o > r_i`: `I_x = m (r_o^2 + r_i^2) / 2`,
 ///   `I_y = I_z = m (3 (r_o^2 + r_i^2) + L^2) / 12`;
@@ -92,30 +91,26 @@ pub(crate) fn link_body(link: &Link, which: ChainBody) -> Result<Option<RigidBod
 ///   `I_y = m (h^2 + L^2) / 12`, `I_z = m (w^2 + L^2) / 12`.
 fn beam_body(beam: &LinkBeam) -> Result<(RigidBody, Isometry3<f64>)> {
     let length = beam.length();
-    let (area, moments) = match beam.section {
+    let moments = match beam.section {
         Section::SolidCircle { radius } => {
             let r2 = radius * radius;
             let t = (3.0 * r2 + length * length) / 12.0;
-            (PI * r2, [0.5 * r2, t, t])
+            [0.5 * r2, t, t]
         }
         Section::Tube {
             outer_radius,
             inner_radius,
         } => {
             let sum = outer_radius * outer_radius + inner_radius * inner_radius;
-            let area = PI * (outer_radius * outer_radius - inner_radius * inner_radius);
             let t = (3.0 * sum + length * length) / 12.0;
-            (area, [0.5 * sum, t, t])
+            [0.5 * sum, t, t]
         }
         Section::Rectangle { width, height } => {
             let (w2, h2, l2) = (width * width, height * height, length * length);
-            (
-                width * height,
-                [(w2 + h2) / 12.0, (h2 + l2) / 12.0, (w2 + l2) / 12.0],
-            )
+            [(w2 + h2) / 12.0, (h2 + l2) / 12.0, (w2 + l2) / 12.0]
         }
     };
-    let mass = beam.material.density * area * length;
+    let mass = beam.mass();
     let body = RigidBody::new(
         mass,
         Vector3::zeros(),
@@ -135,6 +130,7 @@ fn beam_body(beam: &LinkBeam) -> Result<(RigidBody, Isometry3<f64>)> {
 mod tests {
     use super::*;
     use pkm_kinematics::chain::MaterialProperties;
+    use std::f64::consts::PI;
 
     /// A link made of the beams `beams` alone.
     fn beam_link(beams: Vec<LinkBeam>) -> Link {

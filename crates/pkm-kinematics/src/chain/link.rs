@@ -177,6 +177,13 @@ impl Link {
     pub fn has_mass(&self) -> bool {
         self.mass > 0.0 || !self.beams.is_empty()
     }
+
+    /// Total mass of the body (kg): the lumped [`mass`](Self::mass) plus that of every beam
+    /// ([`LinkBeam::mass`]).
+    #[must_use]
+    pub fn total_mass(&self) -> f64 {
+        self.beams.iter().map(LinkBeam::mass).sum::<f64>() + self.mass
+    }
 }
 
 /// A beam of a [`Link`], evaluated.
@@ -199,6 +206,16 @@ impl LinkBeam {
     #[must_use]
     pub fn length(&self) -> f64 {
         (self.to - self.from).norm()
+    }
+
+    /// Mass of the beam as a uniform solid (kg): `m = rho A L`, density
+    /// ([`MaterialProperties::density`], kg/m^3) times the section's area ([`Section::area`],
+    /// m^2) times the [`length`](Self::length) (m). The one formula of a described beam's
+    /// mass: the dynamics of the chain and the mass objective of a described design family
+    /// both use it.
+    #[must_use]
+    pub fn mass(&self) -> f64 {
+        self.material.density * self.section.area() * self.length()
     }
 }
 
