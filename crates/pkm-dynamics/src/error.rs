@@ -96,7 +96,7 @@ pub enum DynamicsError {
     /// description).
     #[error("{body}: {source}")]
     InvalidBody {
-        /// Which body (leg and joint).
+        /// Which body (the leg and joint of a link or a bar, the leg of a platform link).
         body: crate::chain::ChainBody,
         /// What is wrong with it.
         source: Box<DynamicsError>,

@@ -163,6 +163,31 @@ fn a_non_physical_link_is_refused_naming_its_leg_and_joint() {
 }
 
 #[test]
+fn a_non_physical_platform_link_is_refused_naming_its_leg() {
+    let text = std::fs::read_to_string(path("prr3_dynamics"))
+        .unwrap()
+        .replace(
+            "platform_link = { beams",
+            // principal moments 1, 1, 3: not a mass distribution
+            "platform_link = { mass = 1, inertia = [1, 1, 3, 0, 0, 0], beams",
+        );
+    let model = ChainModel::new(MechanismDescription::from_toml_str(&text).unwrap()).unwrap();
+    let err =
+        ChainDynamics::<3>::new(ChainMechanism::new(model).unwrap(), Gravity::zero()).unwrap_err();
+    assert!(
+        err.to_string().starts_with("platform_link of leg 0: "),
+        "{err}"
+    );
+    match err {
+        DynamicsError::InvalidBody { body, source } => {
+            assert_eq!(body, ChainBody::PlatformLink { leg: 0 });
+            assert!(matches!(*source, DynamicsError::TriangleInequality { .. }));
+        }
+        other => panic!("unexpected {other}"),
+    }
+}
+
+#[test]
 fn chain_dynamics_is_send_and_sync() {
     fn check<T: Send + Sync>() {}
     check::<ChainDynamics<3>>();

@@ -62,31 +62,95 @@ fn links_are_evaluated_in_si_units_with_default_beam_ends() {
     }
 }
 
+/// Bodies that a model refuses, each with the field it names (below the body's own field).
+const BAD_BODIES: [(&str, &str); 6] = [
+    ("{ mass = -1 }", "mass"),
+    (
+        r#"{ beams = [{ section = { shape = "circle", radius = 0.01 }, material = "cheese" }] }"#,
+        "beams[0].material",
+    ),
+    (
+        r#"{ beams = [{ to = [0, 0, 0], section = { shape = "circle", radius = 0.01 }, material = "steel" }] }"#,
+        "beams[0].to",
+    ),
+    (
+        r#"{ beams = [{ section = { shape = "circle", radius = -0.01 }, material = "steel" }] }"#,
+        "beams[0].section.radius",
+    ),
+    (
+        r#"{ beams = [{ section = { shape = "tube", outer_radius = 0.01, inner_radius = 0.02 }, material = "steel" }] }"#,
+        "beams[0].section.inner_radius",
+    ),
+    (r#"{ inertia = [1, 1, 1, "1/0", 0, 0] }"#, "inertia"),
+];
+
 #[test]
 fn bad_bodies_are_refused_naming_the_field() {
-    let cases = [
-        (r#", link = { mass = -1 }"#, "link.mass"),
-        (
-            r#", link = { beams = [{ section = { shape = "circle", radius = 0.01 }, material = "cheese" }] }"#,
-            "link.beams[0].material",
-        ),
-        (
-            r#", link = { beams = [{ to = [0, 0, 0], section = { shape = "circle", radius = 0.01 }, material = "steel" }] }"#,
-            "link.beams[0].to",
-        ),
-        (
-            r#", link = { beams = [{ section = { shape = "tube", outer_radius = 0.01, inner_radius = 0.02 }, material = "steel" }] }"#,
-            "link.beams[0].section.inner_radius",
-        ),
-        (r#", stiffness = 0"#, "stiffness"),
-        (r#", width = 0.1"#, "width"),
-        (
-            r#", link = { inertia = [1, 1, 1, "1/0", 0, 0] }"#,
-            "link.inertia",
-        ),
-    ];
-    for (extra, field) in cases {
-        let error = prr3(extra, "").expect_err(extra);
-        assert_eq!(field_of(error), (Some(1), field.to_string()), "{extra}");
+    let links =
+        BAD_BODIES.map(|(body, field)| (format!(", link = {body}"), format!("link.{field}")));
+    let others = [(", stiffness = 0", "stiffness"), (", width = 0.1", "width")]
+        .map(|(extra, field)| (extra.to_string(), field.to_string()));
+    for (extra, field) in links.into_iter().chain(others) {
+        let error = prr3(&extra, "").expect_err(&extra);
+        assert_eq!(field_of(error), (Some(1), field), "{extra}");
+    }
+}
+
+/// The 3-PRR of [`prr3`] with its third leg written on its own (the first two are symmetric
+/// copies), carrying the leg fields `third_extra`.
+fn prr3_third_leg(third_extra: &str) -> Result<ChainModel, KinematicsError> {
+    let joints = r#"joints = [
+            { kind = "P", axis = [1, 0, 0], actuated = true },
+            { kind = "R", axis = [0, 0, 1], to_next = { position = ["L", 0, 0] } },
+            { kind = "R", axis = [0, 0, 1] },
+        ]"#;
+    let text = format!(
+        r#"
+        name = "3-PRR"
+        parameters = {{ R = 1.412, r = 0.319, L = 0.620 }}
+        operational = {{ space = "planar", characteristic_length = "sqrt(2)*r", home = [0, 0, 1.0] }}
+        [[legs]]
+        base = {{ position = ["R*cos(210deg)", "R*sin(210deg)", 0] }}
+        platform = {{ position = ["r*cos(180deg)", "r*sin(180deg)", 0] }}
+        symmetry = {{ copies = 2, axis = [0, 0, 1], angle = "120deg" }}
+        {joints}
+        [[legs]]
+        base = {{ position = ["R*cos(450deg)", "R*sin(450deg)", 0], rotation = {{ axis = [0, 0, 1], angle = "240deg" }} }}
+        platform = {{ position = ["r*cos(420deg)", "r*sin(420deg)", 0], rotation = {{ axis = [0, 0, 1], angle = "240deg" }} }}
+        {third_extra}
+        {joints}
+        "#
+    );
+    ChainModel::new(MechanismDescription::from_toml_str(&text)?)
+}
+
+#[test]
+fn a_bad_platform_link_is_refused_naming_its_leg_and_the_field() {
+    // the description is valid without the bad platform link
+    prr3_third_leg("").unwrap();
+    for (body, field) in BAD_BODIES {
+        let (extra, field) = (
+            format!("platform_link = {body}"),
+            format!("platform_link.{field}"),
+        );
+        let error = prr3_third_leg(&extra).expect_err(&extra);
+        let message = error.to_string();
+        match error {
+            KinematicsError::InvalidDescription {
+                leg,
+                joint,
+                field: f,
+                ..
+            } => assert_eq!(
+                (leg, joint, f.as_str()),
+                (Some(2), None, field.as_str()),
+                "{extra}"
+            ),
+            other => panic!("not a description error: {other}"),
+        }
+        assert!(
+            message.contains("(leg 2)") && message.contains(&field),
+            "{message}"
+        );
     }
 }

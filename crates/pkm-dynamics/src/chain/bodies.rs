@@ -35,6 +35,13 @@ pub enum ChainBody {
     /// The platform: the description's `platform` body and every leg's `platform_link`
     /// (frame: the platform frame).
     Platform,
+    /// The `platform_link` of leg `leg`: a part of [`ChainBody::Platform`], never a body of
+    /// its own in [`ChainDynamics::body_list`](super::ChainDynamics::body_list); it names
+    /// that part in [`DynamicsError::InvalidBody`] when the part is not physical.
+    PlatformLink {
+        /// Leg index.
+        leg: usize,
+    },
 }
 
 impl std::fmt::Display for ChainBody {
@@ -48,6 +55,7 @@ impl std::fmt::Display for ChainBody {
                 )
             }
             Self::Platform => write!(f, "platform"),
+            Self::PlatformLink { leg } => write!(f, "platform_link of leg {leg}"),
         }
     }
 }

@@ -81,8 +81,8 @@ impl<const N: usize> ChainDynamics<N> {
     ///
     /// # Errors
     /// [`DynamicsError::NoInertia`] when no body of the description has a mass or an
-    /// inertia, [`DynamicsError::InvalidBody`] naming the leg and joint of a body that is
-    /// not physical.
+    /// inertia, [`DynamicsError::InvalidBody`] naming a body that is not physical (the leg
+    /// and joint of a link or a bar, the leg of a platform link, or the platform).
     pub fn new(mechanism: ChainMechanism<N>, gravity: Gravity) -> Result<Self> {
         let model = mechanism.model();
         let mut bodies = Vec::new();
@@ -181,9 +181,9 @@ fn platform_body<const N: usize>(mechanism: &ChainMechanism<N>) -> Result<Option
             parts.push((rigid, Isometry3::identity()));
         }
     }
-    for leg in model.legs() {
+    for (i, leg) in model.legs().iter().enumerate() {
         if let Some(link) = leg.platform_link() {
-            if let Some(rigid) = bodies::link_body(link, ChainBody::Platform)? {
+            if let Some(rigid) = bodies::link_body(link, ChainBody::PlatformLink { leg: i })? {
                 parts.push((rigid, *leg.attachment()));
             }
         }
