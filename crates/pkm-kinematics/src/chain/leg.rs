@@ -141,7 +141,6 @@ pub(crate) struct LegAt {
     scaled: SMatrix<f64, 6, MAX>,
     /// `scaled^T scaled`, 1 on the diagonal of unused coordinates, factored.
     normal: nalgebra::LU<f64, nalgebra::Const<MAX>, nalgebra::Const<MAX>>,
-    count: usize,
     spherical_end: bool,
     l: f64,
 }
@@ -165,15 +164,19 @@ impl LegAt {
             .solve(&g)
             .filter(|s| s.iter().all(|v| v.is_finite()))
             .unwrap_or_else(SMatrix::zeros);
-        for k in self.count..MAX {
+        for k in self.q.len()..MAX {
             sol.row_mut(k).fill(0.0);
         }
         sol
     }
 
-    /// [`least_squares_columns`](Self::least_squares_columns) for one twist.
-    pub(crate) fn least_squares(&self, rhs: &Twist) -> SMatrix<f64, MAX, 1> {
-        self.least_squares_columns(*rhs)
+    /// [`least_squares_columns`](Self::least_squares_columns) for one twist, as the leg's
+    /// coordinates (rates or accelerations).
+    pub(crate) fn least_squares(&self, rhs: &Twist) -> LegCoordinates {
+        LegCoordinates {
+            values: self.least_squares_columns(*rhs).into(),
+            count: self.q.len(),
+        }
     }
 
     /// Rates of the coordinates per unit rate of each platform twist `twists[j]` (taken at the
@@ -829,7 +832,7 @@ impl Leg {
     pub(crate) fn rates(&self, q: &LegCoordinates, t: &Twist, l: f64) -> LegCoordinates {
         let (pre, end) = self.frames(q);
         let at = self.at(q, pre, end, l);
-        self.coordinates_of(&at.least_squares(t).as_slice()[..self.coordinates.len()])
+        at.least_squares(t)
     }
 
     /// The leg at the coordinates `q` (joint frames `pre`, end frame `end`) for its rates and
@@ -861,7 +864,6 @@ impl Leg {
             end,
             scaled,
             normal: h.lu(),
-            count: n,
             spherical_end: self.spherical_end,
             l,
         }
@@ -936,7 +938,7 @@ impl Leg {
         };
         let rhs_w = omega_dot - bias_w;
         let rhs = Twist::new(rhs_w.x, rhs_w.y, rhs_w.z, rhs_v.x, rhs_v.y, rhs_v.z);
-        self.coordinates_of(&at.least_squares(&rhs).as_slice()[..self.coordinates.len()])
+        at.least_squares(&rhs)
     }
 
     /// A bound (m) on the distance from the base origin to the platform attachment.

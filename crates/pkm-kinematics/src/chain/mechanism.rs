@@ -171,14 +171,7 @@ impl<const N: usize> ChainMechanism<N> {
     /// # Errors
     /// [`KinematicsError::NonFinite`].
     pub fn leg_coordinates(&self, x: &Vector<N>, q: &Vector<N>) -> Result<[LegCoordinates; N]> {
-        ensure_finite("pose", x.as_slice())?;
-        ensure_finite("joint position", q.as_slice())?;
-        let platform = self.platform(x);
-        let targets = &platform.targets;
-        let l = self.model.characteristic_length();
-        Ok(std::array::from_fn(|i| {
-            self.model.legs()[i].passive(&targets[i], q[i], l)
-        }))
+        Ok(self.leg_frames(x, q)?.map(|leg| leg.coordinates))
     }
 
     /// The coordinates of every leg at the configuration `(x, q)`, as
@@ -191,9 +184,13 @@ impl<const N: usize> ChainMechanism<N> {
     pub fn leg_frames(&self, x: &Vector<N>, q: &Vector<N>) -> Result<[LegFrames; N]> {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
-        let platform = self.platform(x);
+        Ok(self.frames_at(&self.platform(x), q))
+    }
+
+    /// [`leg_frames`](Self::leg_frames) for the platform `platform` (checked inputs).
+    fn frames_at(&self, platform: &Platform<N>, q: &Vector<N>) -> [LegFrames; N] {
         let l = self.model.characteristic_length();
-        Ok(std::array::from_fn(|i| {
+        std::array::from_fn(|i| {
             let leg = &self.model.legs()[i];
             let target = &platform.targets[i];
             let (coordinates, joints, end) = leg.passive_frames(target, q[i], l);
@@ -203,7 +200,7 @@ impl<const N: usize> ChainMechanism<N> {
                 end,
                 closure_error: leg.frame_error(&end, target),
             }
-        }))
+        })
     }
 
     /// The coordinates of every leg at the pose `x` in working mode `mode` (the inverse
@@ -355,15 +352,13 @@ impl<const N: usize> ChainMechanism<N> {
         let platform = self.platform(x);
         let motion = self.platform_motion(&platform, x, xdot, xddot);
         let l = self.model.characteristic_length();
-        let mut coordinates = [LegCoordinates::default(); N];
+        let frames = self.frames_at(&platform, q);
         let mut rate_jacobians = [SMatrix::<f64, MAX_LEG_COORDINATES, N>::zeros(); N];
         let mut rates = [LegCoordinates::default(); N];
         let mut accelerations = [LegCoordinates::default(); N];
-        for (i, leg) in self.model.legs().iter().enumerate() {
+        for (i, (leg, f)) in self.model.legs().iter().zip(&frames).enumerate() {
             // the leg's frames and twists once, for its rates and its accelerations
-            let (coords, pre, end) = leg.passive_frames(&platform.targets[i], q[i], l);
-            let at = leg.at(&coords, pre, end, l);
-            coordinates[i] = coords;
+            let at = leg.at(&f.coordinates, f.joints, f.end, l);
             rate_jacobians[i] = at.rate_jacobian(&platform.twists(i));
             rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
             accelerations[i] = leg.accelerations_at(&at, &rates[i], &motion);
@@ -373,7 +368,7 @@ impl<const N: usize> ChainMechanism<N> {
             platform_rates: platform.rates,
             platform_velocity: (motion.omega, motion.velocity),
             platform_acceleration: (motion.omega_dot, motion.acceleration),
-            coordinates,
+            coordinates: frames.map(|f| f.coordinates),
             rate_jacobians,
             rates,
             accelerations,
