@@ -77,6 +77,71 @@ fn assert_contract<const N: usize, D: InverseDynamics<N>>(
     );
 }
 
+/// `ChainDynamics::evaluate` (the spatial recursion per leg coordinate) against the generic
+/// virtual work over its body motions, with a wrench (force off the body origin and a
+/// moment) on every body, at the states of `motion`: every term of the sample to 1e-10
+/// relative to the largest of its kind.
+fn assert_fused_is_the_virtual_work<const N: usize>(
+    name: &str,
+    model: &ChainDynamics<N>,
+    motion: StateAt<'_, N>,
+) {
+    let wrenches = (0..model.bodies().len())
+        .map(|b| {
+            let k = b as f64;
+            ExternalWrench::new(
+                b,
+                Vector3::new(0.01 * k, -0.02, 0.03),
+                Vector3::new(1.0 + k, -2.0, 0.5 * k),
+                Vector3::new(0.1, 0.2 * k, -0.3),
+            )
+            .unwrap()
+        })
+        .collect::<Vec<_>>();
+    for t in times() {
+        let state = motion(t).unwrap();
+        for loads in [&[][..], &wrenches[..]] {
+            let fused = model.evaluate(&state, loads).unwrap();
+            let generic = virtual_work(model, &state, loads).unwrap();
+            let energy = generic
+                .kinetic_energy
+                .abs()
+                .max(generic.potential_energy.abs());
+            let power = generic.energy_rate.abs().max(generic.external_power.abs());
+            let pairs = [
+                (
+                    (fused.actuator_forces - generic.actuator_forces).amax(),
+                    generic.actuator_forces.amax(),
+                ),
+                (
+                    (fused.kinetic_energy - generic.kinetic_energy).abs(),
+                    energy,
+                ),
+                (
+                    (fused.potential_energy - generic.potential_energy).abs(),
+                    energy,
+                ),
+                ((fused.energy_rate - generic.energy_rate).abs(), power),
+                ((fused.external_power - generic.external_power).abs(), power),
+                (
+                    (fused.shaking_force - generic.shaking_force).amax(),
+                    generic.shaking_force.amax(),
+                ),
+                (
+                    (fused.linear_momentum - generic.linear_momentum).amax(),
+                    generic.linear_momentum.amax(),
+                ),
+            ];
+            for (k, (d, scale)) in pairs.into_iter().enumerate() {
+                assert!(
+                    d <= 1e-10 * scale.max(1e-9),
+                    "{name}, t = {t}, term {k}: {fused:?}\n{generic:?}"
+                );
+            }
+        }
+    }
+}
+
 fn vertical() -> Gravity {
     Gravity::new(Vector3::new(0.0, -9.81, 0.0)).unwrap()
 }
@@ -130,6 +195,7 @@ fn shipped_descriptions_with_bodies_pass() {
     let prr3 = chain::<3>("prr3_dynamics", vertical());
     let motion = along(prr3.mechanism(), prr3_path(), WorkingMode(0));
     assert_contract("prr3_dynamics", &prr3, &motion);
+    assert_fused_is_the_virtual_work("prr3_dynamics", &prr3, &motion);
 
     let ortho = chain::<3>("orthoglide_dynamics", Gravity::down_z());
     let hand = OrthoglideDynamics::orthoglide_3axis().unwrap();
@@ -140,11 +206,13 @@ fn shipped_descriptions_with_bodies_pass() {
         WorkingMode(0),
     );
     assert_contract("orthoglide_dynamics", &ortho, &motion);
+    assert_fused_is_the_virtual_work("orthoglide_dynamics", &ortho, &motion);
 
     let rrr3 = chain::<3>("rrr3_dynamics", vertical());
     let path = lissajous(Vector3::zeros(), Vector3::new(0.03, 0.03, 0.2));
     let motion = along(rrr3.mechanism(), path, WorkingMode(0));
     assert_contract("rrr3_dynamics", &rrr3, &motion);
+    assert_fused_is_the_virtual_work("rrr3_dynamics", &rrr3, &motion);
 
     let delta = chain::<3>("delta_dynamics", Gravity::down_z());
     let path = lissajous(
@@ -153,6 +221,7 @@ fn shipped_descriptions_with_bodies_pass() {
     );
     let motion = along(delta.mechanism(), path, WorkingMode(0));
     assert_contract("delta_dynamics", &delta, &motion);
+    assert_fused_is_the_virtual_work("delta_dynamics", &delta, &motion);
 }
 
 /// What a [`Broken`] model gets wrong about one body.

@@ -35,6 +35,7 @@
 //! coordinate, times `A^-1 B`, is its Jacobian.
 
 mod bodies;
+mod fused;
 
 use nalgebra::{Isometry3, Rotation3, SMatrix, UnitQuaternion, Vector3};
 use pkm_kinematics::chain::{ChainMechanism, ChainMotion, Leg, MAX_LEG_COORDINATES, Motion};
@@ -44,9 +45,9 @@ pub use bodies::ChainBody;
 
 use crate::body::RigidBody;
 use crate::error::{DynamicsError, Result};
-use crate::inverse::InverseDynamics;
+use crate::inverse::{DynamicsSample, InverseDynamics};
 use crate::kinematics::{BodyKinematics, BodyMotion};
-use crate::load::Gravity;
+use crate::load::{ExternalWrench, Gravity};
 use crate::state::MotionState;
 
 /// What the recursion visits at one coordinate of a leg.
@@ -56,6 +57,9 @@ struct Step {
     bars: Option<(usize, [Vector3<f64>; 2])>,
     /// Body index of the link carried by the joint whose last coordinate this is.
     link: Option<usize>,
+    /// The inverse of the placement after the coordinate: the link's frame from the next
+    /// joint frame.
+    unplace: Isometry3<f64>,
 }
 
 /// Rigid-body model of any [`ChainMechanism`] whose description gives inertias (see the
@@ -95,6 +99,7 @@ impl<const N: usize> ChainDynamics<N> {
                 let mut step = Step {
                     bars: None,
                     link: None,
+                    unplace: leg.placement(k).inverse(),
                 };
                 if let (Some(pa), Motion::Parallelogram { axis, bar }) =
                     (leg.parallelogram_bars(joint), leg.motion(k))
@@ -275,6 +280,23 @@ fn place<const N: usize>(f: &mut BodyMotion<N>, place: &Isometry3<f64>) {
 }
 
 impl<const N: usize> ChainDynamics<N> {
+    /// The map `A^-1 B` from the actuated rates to the operational ones at the configuration
+    /// of `state`.
+    ///
+    /// # Errors
+    /// [`KinematicsError::Singular`]: serial where `B` has a zero entry (a leg's passive
+    /// rates are then undetermined), parallel where `J = B^-1 A` cannot be inverted.
+    fn forward_map(&self, state: &MotionState<N>) -> Result<SMatrix<f64, N, N>> {
+        // J = B^-1 A refuses a serial singularity, its inverse a parallel one
+        let jacobian = self.mechanism.jacobian(state.x(), state.q())?;
+        Ok(jacobian
+            .try_inverse()
+            .ok_or_else(|| KinematicsError::Singular {
+                kind: Singularity::Parallel,
+                inverse_condition: inverse_condition_number(&jacobian),
+            })?)
+    }
+
     /// Visits the bodies of leg `i` (recursion of the module documentation).
     fn visit_leg(
         &self,
@@ -288,7 +310,7 @@ impl<const N: usize> ChainDynamics<N> {
         for (k, step) in self.steps[i].iter().enumerate() {
             let row = per_actuated.row(k).into_owned();
             let c = CoordinateRate {
-                q: motion.coordinates[i][k],
+                q: motion.legs[i].coordinates[k],
                 rate: motion.rates[i][k],
                 acceleration: motion.accelerations[i][k],
                 per_actuated: &row,
@@ -335,17 +357,10 @@ impl<const N: usize> BodyKinematics<N> for ChainDynamics<N> {
         state: &MotionState<N>,
         visit: &mut dyn FnMut(usize, &BodyMotion<N>),
     ) -> Result<()> {
-        let (x, q) = (state.x(), state.q());
-        // J = B^-1 A refuses a serial singularity (B_ii = 0, where the leg's passive rates
-        // are undetermined), its inverse a parallel one
-        let jacobian = self.mechanism.jacobian(x, q)?;
-        let forward = jacobian
-            .try_inverse()
-            .ok_or_else(|| KinematicsError::Singular {
-                kind: Singularity::Parallel,
-                inverse_condition: inverse_condition_number(&jacobian),
-            })?;
-        let motion = self.mechanism.motion(x, q, state.xdot(), state.xddot())?;
+        let forward = self.forward_map(state)?;
+        let motion = self
+            .mechanism
+            .motion(state.x(), state.q(), state.xdot(), state.xddot())?;
         for (i, leg) in self.mechanism.model().legs().iter().enumerate() {
             let per_actuated = motion.rate_jacobians[i] * forward;
             self.visit_leg(i, leg, &motion, &per_actuated, visit);
@@ -377,6 +392,21 @@ impl<const N: usize> BodyKinematics<N> for ChainDynamics<N> {
 impl<const N: usize> InverseDynamics<N> for ChainDynamics<N> {
     fn gravity(&self) -> Gravity {
         self.gravity
+    }
+
+    /// The virtual work summed per leg coordinate ([`fused`]'s spatial recursion, no body
+    /// Jacobian): the same sample as [`virtual_work`](crate::virtual_work) over
+    /// [`for_each_body_motion`](BodyKinematics::for_each_body_motion) (tests/chain.rs), a
+    /// few times faster.
+    ///
+    /// # Errors
+    /// Those of [`InverseDynamics::evaluate`].
+    fn evaluate(
+        &self,
+        state: &MotionState<N>,
+        wrenches: &[ExternalWrench],
+    ) -> Result<DynamicsSample<N>> {
+        self.fused(state, wrenches)
     }
 }
 

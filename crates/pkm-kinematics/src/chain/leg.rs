@@ -2,7 +2,7 @@
 //! the leg's closure solved numerically, and its actuation wrench (Joshi and Tsai 2002).
 
 use nalgebra::{
-    Isometry3, Matrix6, SMatrix, SymmetricEigen, Translation3, UnitQuaternion, Vector3,
+    Isometry3, Matrix6, Quaternion, SMatrix, SymmetricEigen, Translation3, UnitQuaternion, Vector3,
 };
 
 use super::link::{Link, ParallelogramBars};
@@ -44,9 +44,50 @@ impl Motion {
         }
     }
 
+    /// [`transform`](Self::transform) for the unit axes of a [`Leg`]'s coordinates (and a bar
+    /// perpendicular to its hinge, as the description checks): one `sin_cos` of the
+    /// coordinate, no normalization.
+    pub(crate) fn unit_transform(&self, q: f64) -> Isometry3<f64> {
+        match *self {
+            Self::Revolute(axis) => {
+                let (s, c) = (0.5 * q).sin_cos();
+                Isometry3::from_parts(
+                    Translation3::identity(),
+                    UnitQuaternion::new_unchecked(Quaternion::from_parts(c, axis * s)),
+                )
+            }
+            Self::Prismatic(axis) => Isometry3::translation(axis.x * q, axis.y * q, axis.z * q),
+            Self::Parallelogram { axis, bar } => {
+                let t = turned_bar(&axis, &bar, q);
+                Isometry3::translation(t.x, t.y, t.z)
+            }
+        }
+    }
+
     fn is_angular(&self) -> bool {
         !matches!(self, Self::Prismatic(_))
     }
+}
+
+/// The rotation vector of `r` ([`UnitQuaternion::scaled_axis`]), without its `atan2` near
+/// the identity: for `|imag| <= 1e-8` the vector `2 imag sign(w)` equals it to round-off (the
+/// next term of `2 asin(s) / s` is `s^2 / 3`), which is where an assembled leg's closure
+/// error is.
+fn rotation_vector(r: &UnitQuaternion<f64>) -> Vector3<f64> {
+    let q = r.quaternion();
+    let imag = q.imag();
+    if imag.norm_squared() <= 1e-16 {
+        imag * (2.0 * q.w.signum())
+    } else {
+        r.scaled_axis()
+    }
+}
+
+/// `Rot(axis, q) bar` for a unit `axis` perpendicular to `bar` (Rodrigues' formula):
+/// `bar cos q + (axis x bar) sin q`.
+pub(crate) fn turned_bar(axis: &Vector3<f64>, bar: &Vector3<f64>, q: f64) -> Vector3<f64> {
+    let (s, c) = q.sin_cos();
+    bar * c + axis.cross(bar) * s
 }
 
 /// One coordinate of a leg: its motion, then the fixed placement of the next frame.
@@ -131,21 +172,55 @@ pub(crate) struct Actuation {
 
 /// A leg at one configuration ([`Leg::at`]): its coordinates, their twists at the end point
 /// (columns, unused ones zero), its joint frames and end frame, and the normal equations of
-/// its velocity closure, factored once for every least-squares solve at that configuration.
-pub(crate) struct LegAt {
-    pub(crate) q: LegCoordinates,
+/// its velocity closure, factored once (Cholesky) for every least-squares solve at that
+/// configuration.
+pub(crate) struct LegAt<'a> {
+    pub(crate) q: &'a LegCoordinates,
     pub(crate) jac: SMatrix<f64, 6, MAX>,
-    pub(crate) pre: [Isometry3<f64>; MAX],
-    pub(crate) end: Isometry3<f64>,
+    pub(crate) pre: &'a [Isometry3<f64>; MAX],
+    pub(crate) end: &'a Isometry3<f64>,
     /// The twists in rows `(omega; v / l)` (the `omega` rows zero for a final S).
     scaled: SMatrix<f64, 6, MAX>,
-    /// `scaled^T scaled`, 1 on the diagonal of unused coordinates, factored.
-    normal: nalgebra::LU<f64, nalgebra::Const<MAX>, nalgebra::Const<MAX>>,
-    spherical_end: bool,
+    /// The Cholesky factor of `scaled^T scaled = L L^T` over the leg's coordinates (row `k`
+    /// holds column `k` of `L`, its diagonal `1 / L_kk`), or `None` where the normal
+    /// equations are singular.
+    factor: Option<[[f64; MAX]; MAX]>,
     l: f64,
 }
 
-impl LegAt {
+/// Relative pivot under which the normal equations of a leg's velocity closure are singular.
+const SINGULAR_PIVOT: f64 = 1e-14;
+
+/// The Cholesky factor `L` (as `L^T`, by rows, with `1 / L_jj` on the diagonal) of the
+/// leading `n x n` block of the symmetric `h`, or `None`
+/// when a pivot is below [`SINGULAR_PIVOT`] times the largest diagonal entry (or not finite).
+fn cholesky(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
+    let scale = (0..n).map(|k| h[(k, k)]).fold(0.0_f64, f64::max);
+    // u[k][i] = L_ik: row k of L^T, so that both solves run along contiguous rows
+    let mut u = [[0.0; MAX]; MAX];
+    for j in 0..n {
+        let mut d = h[(j, j)];
+        for k in 0..j {
+            d -= u[k][j] * u[k][j];
+        }
+        if d.is_nan() || d <= SINGULAR_PIVOT * scale {
+            return None;
+        }
+        let inv = 1.0 / d.sqrt();
+        // the diagonal holds 1 / L_jj: the solves multiply instead of dividing
+        u[j][j] = inv;
+        for i in j + 1..n {
+            let mut s = h[(i, j)];
+            for k in 0..j {
+                s -= u[k][i] * u[k][j];
+            }
+            u[j][i] = s * inv;
+        }
+    }
+    Some(u)
+}
+
+impl LegAt<'_> {
     /// Least-squares solution `z` of `jac z = rhs` for `M` right-hand sides (twists at the end
     /// point, only their velocity for a final S), in the metric `(omega; v / l)`; unused rows
     /// zero, all zero where the normal equations are singular.
@@ -153,21 +228,37 @@ impl LegAt {
         &self,
         mut rhs: SMatrix<f64, 6, M>,
     ) -> SMatrix<f64, MAX, M> {
-        if self.spherical_end {
-            rhs.fixed_rows_mut::<3>(0).fill(0.0);
-        }
+        let Some(l) = &self.factor else {
+            return SMatrix::zeros();
+        };
+        // the omega rows of `scaled` are zero for a final S: its rhs' omega rows drop out
         let v = rhs.fixed_rows::<3>(3) / self.l;
         rhs.fixed_rows_mut::<3>(3).copy_from(&v);
-        let g = self.scaled.transpose() * rhs;
-        let mut sol = self
-            .normal
-            .solve(&g)
-            .filter(|s| s.iter().all(|v| v.is_finite()))
-            .unwrap_or_else(SMatrix::zeros);
-        for k in self.q.len()..MAX {
-            sol.row_mut(k).fill(0.0);
+        let n = self.q.len();
+        // L y = scaled^T rhs, then L^T z = y
+        let mut sol = self.scaled.tr_mul(&rhs);
+        for c in 0..M {
+            let z = &mut sol.as_mut_slice()[c * MAX..(c + 1) * MAX];
+            for i in 0..n {
+                let mut s = z[i];
+                for k in 0..i {
+                    s -= l[k][i] * z[k];
+                }
+                z[i] = s * l[i][i];
+            }
+            for i in (0..n).rev() {
+                let mut s = z[i];
+                for k in i + 1..n {
+                    s -= l[i][k] * z[k];
+                }
+                z[i] = s * l[i][i];
+            }
         }
-        sol
+        if sol.iter().all(|v| v.is_finite()) {
+            sol
+        } else {
+            SMatrix::zeros()
+        }
     }
 
     /// [`least_squares_columns`](Self::least_squares_columns) for one twist, as the leg's
@@ -397,7 +488,7 @@ impl Leg {
         let mut frame = self.base;
         for (k, c) in self.coordinates.iter().enumerate() {
             pre[k] = frame;
-            frame = frame * c.motion.transform(q.values[k]) * c.after;
+            frame = frame * c.motion.unit_transform(q.values[k]) * c.after;
         }
         (pre, frame)
     }
@@ -431,7 +522,7 @@ impl Leg {
                 | Motion::Prismatic(a)
                 | Motion::Parallelogram { axis: a, .. } => a,
             };
-            let moved = pre[last] * self.coordinates[last].motion.transform(q.values[last]);
+            let moved = pre[last] * self.coordinates[last].motion.unit_transform(q.values[last]);
             joints.push(SkeletonJoint {
                 kind,
                 from: pre[k].translation.vector,
@@ -466,7 +557,7 @@ impl Leg {
             }
             Motion::Prismatic(axis) => (Vector3::zeros(), pre.rotation * axis),
             Motion::Parallelogram { axis, bar } => {
-                let arm = UnitQuaternion::from_scaled_axis(axis * q) * bar;
+                let arm = turned_bar(&axis, &bar, q);
                 (Vector3::zeros(), pre.rotation * axis.cross(&arm))
             }
         };
@@ -507,7 +598,7 @@ impl Leg {
         let dtheta = if self.spherical_end {
             Vector3::zeros()
         } else {
-            (target.rotation * end.rotation.inverse()).scaled_axis()
+            rotation_vector(&(target.rotation * end.rotation.inverse()))
         };
         Twist::new(dtheta.x, dtheta.y, dtheta.z, dp.x, dp.y, dp.z)
     }
@@ -663,23 +754,28 @@ impl Leg {
     }
 
     /// [`passive`](Self::passive), with the joint frames and the end frame at the result (as
-    /// [`frames`](Self::frames) gives them).
+    /// [`frames`](Self::frames) gives them) and its closure error against `target` (as
+    /// [`closure_error`](Self::closure_error) gives it).
     pub(crate) fn passive_frames(
         &self,
         target: &Isometry3<f64>,
         actuated: f64,
         l: f64,
-    ) -> (LegCoordinates, [Isometry3<f64>; MAX], Isometry3<f64>) {
+    ) -> (LegCoordinates, [Isometry3<f64>; MAX], Isometry3<f64>, Twist) {
         if let Some((q, pre, end)) = self
             .passive_form
             .and_then(|form| form.solve(self, target, actuated))
-            .filter(|(_, _, end)| self.residual(end, target, l).norm() <= 1e-10)
         {
-            return (q, pre, end);
+            let error = self.frame_error(&end, target);
+            let scaled = error.fixed_rows::<3>(0).norm_squared()
+                + error.fixed_rows::<3>(3).norm_squared() / (l * l);
+            if scaled <= 1e-20 {
+                return (q, pre, end, error);
+            }
         }
         let q = self.passive_numeric(target, actuated, l);
         let (pre, end) = self.frames(&q);
-        (q, pre, end)
+        (q, pre, end, self.frame_error(&end, target))
     }
 
     /// [`passive`](Self::passive) by the damped Gauss-Newton solver, from the first of
@@ -831,20 +927,19 @@ impl Leg {
     /// twist `t` (taken at the end point; only its velocity for a final spherical joint).
     pub(crate) fn rates(&self, q: &LegCoordinates, t: &Twist, l: f64) -> LegCoordinates {
         let (pre, end) = self.frames(q);
-        let at = self.at(q, pre, end, l);
-        at.least_squares(t)
+        self.at(q, &pre, &end, l).least_squares(t)
     }
 
     /// The leg at the coordinates `q` (joint frames `pre`, end frame `end`) for its rates and
     /// accelerations, with the normal equations of its velocity closure factored once.
-    pub(crate) fn at(
+    pub(crate) fn at<'a>(
         &self,
-        q: &LegCoordinates,
-        pre: [Isometry3<f64>; MAX],
-        end: Isometry3<f64>,
+        q: &'a LegCoordinates,
+        pre: &'a [Isometry3<f64>; MAX],
+        end: &'a Isometry3<f64>,
         l: f64,
-    ) -> LegAt {
-        let jac = self.twist_columns(q, &pre, &end);
+    ) -> LegAt<'a> {
+        let jac = self.twist_columns(q, pre, end);
         let mut scaled = jac;
         if self.spherical_end {
             scaled.fixed_rows_mut::<3>(0).fill(0.0);
@@ -853,18 +948,20 @@ impl Leg {
         let v = scaled.fixed_rows::<3>(3) / l;
         scaled.fixed_rows_mut::<3>(3).copy_from(&v);
         let n = self.coordinates.len();
-        let mut h = scaled.transpose() * scaled;
-        for k in n..MAX {
-            h[(k, k)] = 1.0;
+        let mut h = SMatrix::<f64, MAX, MAX>::zeros();
+        for i in 0..n {
+            for j in 0..=i {
+                h[(i, j)] = scaled.column(i).dot(&scaled.column(j));
+                h[(j, i)] = h[(i, j)];
+            }
         }
         LegAt {
-            q: *q,
+            q,
             jac,
             pre,
             end,
             scaled,
-            normal: h.lu(),
-            spherical_end: self.spherical_end,
+            factor: cholesky(&h, n),
             l,
         }
     }
@@ -886,7 +983,7 @@ impl Leg {
         l: f64,
     ) -> LegCoordinates {
         let (pre, end) = self.frames(q);
-        self.accelerations_at(&self.at(q, pre, end, l), qdot, platform)
+        self.accelerations_at(&self.at(q, &pre, &end, l), qdot, platform)
     }
 
     /// [`accelerations`](Self::accelerations) of the leg `at` one configuration.
@@ -912,7 +1009,7 @@ impl Leg {
             let dw = cross(&w_body, &w);
             let mut dv = cross(&w_body, &v) + cross(&v_body, &w);
             if let Motion::Parallelogram { axis, bar } = coordinate.motion {
-                let arm = UnitQuaternion::from_scaled_axis(axis * q.values[k]) * bar;
+                let arm = turned_bar(&axis, &bar, q.values[k]);
                 dv += pre[k].rotation * axis.cross(&axis.cross(&arm)) * qdot.values[k];
             }
             bias_w += dw * qdot.values[k];
@@ -1041,5 +1138,43 @@ impl Leg {
             ));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn unit_transforms_equal_the_general_ones() {
+        let axis = Vector3::new(0.3, -0.4, 0.5).normalize();
+        let bar = axis.cross(&Vector3::new(1.0, 0.2, -0.1)) * 0.31;
+        for q in [-2.9, -0.4, 0.0, 1e-9, 0.7, 3.1] {
+            for motion in [
+                Motion::Revolute(axis),
+                Motion::Prismatic(axis),
+                Motion::Parallelogram { axis, bar },
+            ] {
+                let (fast, general) = (motion.unit_transform(q), motion.transform(q));
+                assert!((fast.translation.vector - general.translation.vector).norm() < 1e-15);
+                assert!(fast.rotation.angle_to(&general.rotation) < 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn the_rotation_vector_is_the_scaled_axis() {
+        let axis = Vector3::new(0.3, -0.4, 0.5).normalize();
+        for angle in [1e-12, 3e-9, 2e-8, 1e-3, 1.0, -2.5] {
+            let r = UnitQuaternion::from_scaled_axis(axis * angle);
+            // both signs of the quaternion give the same rotation
+            for r in [r, UnitQuaternion::new_unchecked(-r.into_inner())] {
+                let (fast, exact) = (rotation_vector(&r), r.scaled_axis());
+                assert!(
+                    (fast - exact).norm() <= 1e-15 * exact.norm(),
+                    "{angle}: {fast} {exact}"
+                );
+            }
+        }
     }
 }

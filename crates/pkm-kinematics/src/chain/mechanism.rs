@@ -193,12 +193,12 @@ impl<const N: usize> ChainMechanism<N> {
         std::array::from_fn(|i| {
             let leg = &self.model.legs()[i];
             let target = &platform.targets[i];
-            let (coordinates, joints, end) = leg.passive_frames(target, q[i], l);
+            let (coordinates, joints, end, closure_error) = leg.passive_frames(target, q[i], l);
             LegFrames {
                 coordinates,
                 joints,
                 end,
-                closure_error: leg.frame_error(&end, target),
+                closure_error,
             }
         })
     }
@@ -352,13 +352,13 @@ impl<const N: usize> ChainMechanism<N> {
         let platform = self.platform(x);
         let motion = self.platform_motion(&platform, x, xdot, xddot);
         let l = self.model.characteristic_length();
-        let frames = self.frames_at(&platform, q);
+        let legs = self.frames_at(&platform, q);
         let mut rate_jacobians = [SMatrix::<f64, MAX_LEG_COORDINATES, N>::zeros(); N];
         let mut rates = [LegCoordinates::default(); N];
         let mut accelerations = [LegCoordinates::default(); N];
-        for (i, (leg, f)) in self.model.legs().iter().zip(&frames).enumerate() {
+        for (i, (leg, f)) in self.model.legs().iter().zip(&legs).enumerate() {
             // the leg's frames and twists once, for its rates and its accelerations
-            let at = leg.at(&f.coordinates, f.joints, f.end, l);
+            let at = leg.at(&f.coordinates, &f.joints, &f.end, l);
             rate_jacobians[i] = at.rate_jacobian(&platform.twists(i));
             rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
             accelerations[i] = leg.accelerations_at(&at, &rates[i], &motion);
@@ -368,7 +368,7 @@ impl<const N: usize> ChainMechanism<N> {
             platform_rates: platform.rates,
             platform_velocity: (motion.omega, motion.velocity),
             platform_acceleration: (motion.omega_dot, motion.acceleration),
-            coordinates: frames.map(|f| f.coordinates),
+            legs,
             rate_jacobians,
             rates,
             accelerations,
@@ -464,8 +464,9 @@ pub struct ChainMotion<const N: usize> {
     pub platform_velocity: (Vector3<f64>, Vector3<f64>),
     /// Angular acceleration (rad/s^2) and acceleration of the platform origin (m/s^2).
     pub platform_acceleration: (Vector3<f64>, Vector3<f64>),
-    /// The coordinates of every leg (m, rad).
-    pub coordinates: [LegCoordinates; N],
+    /// Every leg's coordinates (m, rad), joint frames, end frame and closure error, as
+    /// [`leg_frames`](ChainMechanism::leg_frames) gives them.
+    pub legs: [LegFrames; N],
     /// Rates of every leg's coordinates per unit operational rate (row `k`: coordinate `k`,
     /// column `j`: operational coordinate `j`; unused rows zero).
     pub rate_jacobians: [SMatrix<f64, MAX_LEG_COORDINATES, N>; N],

@@ -1,0 +1,326 @@
+//! [`ChainDynamics`]' own [`InverseDynamics::evaluate`](crate::InverseDynamics::evaluate):
+//! the virtual work of the module documentation summed per leg coordinate instead of per
+//! body, with no body Jacobian.
+//!
+//! # Spatial form (base frame, SI units)
+//! Every motion is a spatial twist `V = (omega; v_0)`, `v_0` the velocity of the body point
+//! at the base origin, and every load a spatial wrench `W = (n_0; f)`, `n_0` the moment
+//! about the base origin; the power `V . W = omega . n_0 + v_0 . f` needs no common point.
+//! Along a leg, from its base at rest, coordinate `k` with the spatial twist `S_k` per unit
+//! rate (from its joint frame `(R_k, o_k)` of [`ChainMotion::legs`], `s = R_k axis`):
+//! * revolute `S_k = (s; o_k x s)`, prismatic `S_k = (0; s)`, parallelogram
+//!   `S_k = (0; s x r)` with `r = R_k Rot(axis, q) bar` the far side's shift (from the joint
+//!   frames: `o_(k+1) - o_k - R_k p_k`, `p_k` the placement after the coordinate);
+//! * `V_k = V_(k-1) + S_k qdot_k`, `A_k = A_(k-1) + S_k qddot_k + [V_(k-1), S_k] qdot_k`
+//!   (the motion cross product `[(w; v), (s_w; s_v)] = (w x s_w; w x s_v + v x s_w)`), plus
+//!   `(0; s x (s x r)) qdot_k^2` for a parallelogram, whose `S_k` turns with its own angle
+//!   (as [`Leg`]'s accelerations);
+//! * a parallelogram's bar turns about `s` through its own hinge `p_b = o_k + R_k offset`:
+//!   `S_b = (s; p_b x s)` instead of `S_k`.
+//!
+//! A body of mass `m`, centre of mass `c` and inertia `I` (base axes) moving with `(V, A)`:
+//! `v_c = v_0 + omega x c`, `a_c = a_0 + alpha x c + omega x v_c`, and its wrench (inertia
+//! minus gravity minus the external wrenches on it) is `f = m (a_c - g) - sum f_e`,
+//! `n_0 = I alpha + omega x I omega + c x m (a_c - g) - sum (n_e + p_e x f_e)`.
+//!
+//! # Virtual work
+//! A body carried by coordinates `0..=k` of leg `i` moves with `sum_(j<=k) S_j qdot_j` and
+//! `qdot_j = g_j qdot_a` (`g_j = L_j A^-1 B`, [`ChainMotion::rate_jacobians`]), so
+//! `tau = sum_bodies J^T W = (A^-1 B)^T (sum_i L_i^T Q_i + P^T W_p)` with the generalized
+//! force of every coordinate `Q_k = S_k . sum_(bodies carried by k) W` (a backward sum along
+//! the leg; a bar adds `S_b . W_b` to its parallelogram's coordinate and `W_b` to the ones
+//! before), `W_p` the platform's wrench and `P` its spatial twists per unit operational
+//! rate. The energies, energy rate, shaking force and momentum are the sums of
+//! [`virtual_work`](crate::virtual_work); both give the same sample (tests/chain.rs).
+
+use nalgebra::{Isometry3, Matrix3, SMatrix, UnitQuaternion, Vector3};
+use pkm_kinematics::Vector;
+use pkm_kinematics::chain::{ChainMotion, Leg, MAX_LEG_COORDINATES as MAX, Motion};
+
+use super::ChainDynamics;
+use crate::body::RigidBody;
+use crate::error::Result;
+use crate::inverse::{DynamicsSample, check_wrenches};
+use crate::load::ExternalWrench;
+use crate::state::MotionState;
+
+/// A spatial vector: `(omega; v_0)` for a twist, `(n_0; f)` for a wrench.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Spatial {
+    angular: Vector3<f64>,
+    linear: Vector3<f64>,
+}
+
+impl Spatial {
+    const ZERO: Self = Self {
+        angular: Vector3::new(0.0, 0.0, 0.0),
+        linear: Vector3::new(0.0, 0.0, 0.0),
+    };
+
+    /// The spatial twist of a unit rotation about the unit `axis` through `point`.
+    #[inline]
+    fn rotation(axis: Vector3<f64>, point: &Vector3<f64>) -> Self {
+        Self {
+            angular: axis,
+            linear: point.cross(&axis),
+        }
+    }
+
+    /// The twist of a unit translation along `direction`.
+    #[inline]
+    fn translation(direction: Vector3<f64>) -> Self {
+        Self {
+            angular: Vector3::zeros(),
+            linear: direction,
+        }
+    }
+
+    #[inline]
+    fn scaled(&self, k: f64) -> Self {
+        Self {
+            angular: self.angular * k,
+            linear: self.linear * k,
+        }
+    }
+
+    #[inline]
+    fn add(&mut self, other: &Self) {
+        self.angular += other.angular;
+        self.linear += other.linear;
+    }
+
+    /// The motion cross product `[self, s]`.
+    #[inline]
+    fn cross(&self, s: &Self) -> Self {
+        Self {
+            angular: self.angular.cross(&s.angular),
+            linear: self.angular.cross(&s.linear) + self.linear.cross(&s.angular),
+        }
+    }
+
+    /// The power of the wrench `w` on the twist `self`.
+    #[inline]
+    fn dot(&self, w: &Self) -> f64 {
+        self.angular.dot(&w.angular) + self.linear.dot(&w.linear)
+    }
+}
+
+/// The spatial twist and acceleration of the frame carried along a leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Carried {
+    velocity: Spatial,
+    acceleration: Spatial,
+}
+
+impl Carried {
+    /// The frame moved further by the unit twist `s` at rate `rate` and acceleration
+    /// `acceleration`, with `bias` the acceleration of `s`'s own change per squared rate.
+    #[inline]
+    fn moved(&self, s: &Spatial, rate: f64, acceleration: f64, bias: &Spatial) -> Self {
+        let mut out = *self;
+        out.acceleration.add(&s.scaled(acceleration));
+        out.acceleration.add(&self.velocity.cross(s).scaled(rate));
+        out.acceleration.add(&bias.scaled(rate * rate));
+        out.velocity.add(&s.scaled(rate));
+        out
+    }
+}
+
+/// The sums of one evaluation, and the gravity and wrenches they need.
+struct Sums<'a, const N: usize> {
+    sample: DynamicsSample<N>,
+    g: Vector3<f64>,
+    wrenches: &'a [ExternalWrench],
+}
+
+impl<const N: usize> Sums<'_, N> {
+    /// Adds the energies, energy rate, shaking force and momentum of body `index` (`body`,
+    /// frame `frame`, moving with `motion`) and the external power on it; returns its spatial
+    /// wrench (module documentation).
+    #[inline]
+    fn body(
+        &mut self,
+        index: usize,
+        body: &RigidBody,
+        frame: &Isometry3<f64>,
+        motion: &Carried,
+    ) -> Spatial {
+        let m = body.mass();
+        let (w, v0) = (motion.velocity.angular, motion.velocity.linear);
+        let (alpha, a0) = (motion.acceleration.angular, motion.acceleration.linear);
+        let c = frame.translation.vector + frame.rotation * body.centre_of_mass();
+        let vc = v0 + w.cross(&c);
+        let ac = a0 + alpha.cross(&c) + w.cross(&vc);
+        let r = frame.rotation.to_rotation_matrix();
+        let inertia: Matrix3<f64> = r.matrix() * body.inertia() * r.matrix().transpose();
+        let (i_w, i_alpha) = (inertia * w, inertia * alpha);
+        let force = (ac - self.g) * m;
+        let s = &mut self.sample;
+        s.kinetic_energy += 0.5 * (m * vc.norm_squared() + w.dot(&i_w));
+        s.potential_energy -= m * self.g.dot(&c);
+        s.energy_rate += m * vc.dot(&(ac - self.g)) + w.dot(&i_alpha);
+        s.shaking_force += ac * m;
+        s.linear_momentum += vc * m;
+        let mut wrench = Spatial {
+            angular: i_alpha + w.cross(&i_w) + c.cross(&force),
+            linear: force,
+        };
+        for e in self.wrenches.iter().filter(|e| e.body() == index) {
+            let p = frame.translation.vector + frame.rotation * e.point();
+            let (f, n) = (e.force(), e.moment());
+            s.external_power += f.dot(&(v0 + w.cross(&p))) + n.dot(&w);
+            wrench.angular -= n + p.cross(&f);
+            wrench.linear -= f;
+        }
+        wrench
+    }
+}
+
+impl<const N: usize> ChainDynamics<N> {
+    /// The sample of [`InverseDynamics::evaluate`](crate::InverseDynamics::evaluate) by the
+    /// spatial recursion of the module documentation.
+    pub(super) fn fused(
+        &self,
+        state: &MotionState<N>,
+        wrenches: &[ExternalWrench],
+    ) -> Result<DynamicsSample<N>> {
+        check_wrenches(wrenches, self.bodies.len())?;
+        let forward = self.forward_map(state)?;
+        let motion = self
+            .mechanism
+            .motion(state.x(), state.q(), state.xdot(), state.xddot())?;
+        let mut sums = Sums {
+            sample: DynamicsSample::zero(),
+            g: self.gravity.vector(),
+            wrenches,
+        };
+        // generalized forces per operational rate: sum_i L_i^T Q_i + P^T W_p
+        let mut operational = Vector::<N>::zeros();
+        for (i, leg) in self.mechanism.model().legs().iter().enumerate() {
+            let forces = self.leg_forces(i, leg, &motion, &mut sums);
+            operational += motion.rate_jacobians[i].tr_mul(&forces);
+        }
+        if let Some(index) = self.platform {
+            let pose = &motion.pose;
+            let o = pose.translation.vector;
+            let ((w, v), (alpha, a)) = (motion.platform_velocity, motion.platform_acceleration);
+            let carried = Carried {
+                velocity: Spatial {
+                    angular: w,
+                    linear: v - w.cross(&o),
+                },
+                acceleration: Spatial {
+                    angular: alpha,
+                    linear: a - alpha.cross(&o) - w.cross(&v),
+                },
+            };
+            let wrench = sums.body(index, &self.bodies[index], pose, &carried);
+            for (j, (w, v)) in motion.platform_rates.iter().enumerate() {
+                let twist = Spatial {
+                    angular: *w,
+                    linear: v - w.cross(&o),
+                };
+                operational[j] += twist.dot(&wrench);
+            }
+        }
+        sums.sample.actuator_forces = forward.tr_mul(&operational);
+        sums.sample.checked()
+    }
+
+    /// The generalized force `Q_k` of every coordinate of leg `i` (module documentation),
+    /// adding its bodies' sums to `sums`.
+    fn leg_forces(
+        &self,
+        i: usize,
+        leg: &Leg,
+        motion: &ChainMotion<N>,
+        sums: &mut Sums<'_, N>,
+    ) -> SMatrix<f64, MAX, 1> {
+        let frames = &motion.legs[i];
+        let (joints, end) = (&frames.joints, &frames.end);
+        let (q, qdot, qddot) = (
+            &frames.coordinates,
+            &motion.rates[i],
+            &motion.accelerations[i],
+        );
+        let n = q.len();
+        let mut twists = [Spatial::ZERO; MAX];
+        // the wrenches of the bodies carried by coordinate k and no further
+        let mut carried_by = [Spatial::ZERO; MAX];
+        let mut forces = SMatrix::<f64, MAX, 1>::zeros();
+        let mut frame = Carried {
+            velocity: Spatial::ZERO,
+            acceleration: Spatial::ZERO,
+        };
+        for (k, step) in self.steps[i].iter().enumerate().take(n) {
+            let pre = &joints[k];
+            let next = if k + 1 < n { &joints[k + 1] } else { end };
+            let o = pre.translation.vector;
+            let (s, bias) = match leg.motion(k) {
+                Motion::Revolute(axis) => {
+                    (Spatial::rotation(pre.rotation * axis, &o), Spatial::ZERO)
+                }
+                Motion::Prismatic(axis) => {
+                    (Spatial::translation(pre.rotation * axis), Spatial::ZERO)
+                }
+                Motion::Parallelogram { axis, .. } => {
+                    let a = pre.rotation * axis;
+                    let r = next.translation.vector
+                        - o
+                        - pre.rotation * leg.placement(k).translation.vector;
+                    let s = Spatial::translation(a.cross(&r));
+                    if let Some((first, offsets)) = step.bars {
+                        let turn = pre.rotation * UnitQuaternion::from_scaled_axis(axis * q[k]);
+                        for (side, offset) in offsets.iter().enumerate() {
+                            let hinge = o + pre.rotation * offset;
+                            let bar = Spatial::rotation(a, &hinge);
+                            let moved = frame.moved(&bar, qdot[k], qddot[k], &Spatial::ZERO);
+                            let place = Isometry3::from_parts(hinge.into(), turn);
+                            let index = first + side;
+                            let wrench = sums.body(index, &self.bodies[index], &place, &moved);
+                            forces[k] += bar.dot(&wrench);
+                            if let Some(before) = k.checked_sub(1) {
+                                carried_by[before].add(&wrench);
+                            }
+                        }
+                    }
+                    (s, Spatial::translation(a.cross(&s.linear)))
+                }
+            };
+            frame = frame.moved(&s, qdot[k], qddot[k], &bias);
+            twists[k] = s;
+            if let Some(index) = step.link {
+                let place = next * step.unplace;
+                let wrench = sums.body(index, &self.bodies[index], &place, &frame);
+                carried_by[k].add(&wrench);
+            }
+        }
+        let mut outboard = Spatial::ZERO;
+        for k in (0..n).rev() {
+            outboard.add(&carried_by[k]);
+            forces[k] += twists[k].dot(&outboard);
+        }
+        forces
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_motion_cross_product_is_the_derivative_of_a_carried_twist() {
+        // a unit rotation about z through (1, 0, 0), carried by a rotation about x at rate 2:
+        // d/dt S = [V, S] (finite difference of the turned twist)
+        let s = Spatial::rotation(Vector3::z(), &Vector3::x());
+        let v = Spatial::rotation(Vector3::x() * 2.0, &Vector3::zeros());
+        let h = 1e-7;
+        let turn = nalgebra::Rotation3::from_scaled_axis(Vector3::x() * 2.0 * h);
+        let moved = Spatial::rotation(turn * Vector3::z(), &(turn * Vector3::x()));
+        let bracket = v.cross(&s);
+        let fd_w = (moved.angular - s.angular) / h;
+        let fd_v = (moved.linear - s.linear) / h;
+        assert!((fd_w - bracket.angular).norm() < 1e-6);
+        assert!((fd_v - bracket.linear).norm() < 1e-6);
+    }
+}
