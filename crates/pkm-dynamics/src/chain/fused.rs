@@ -126,6 +126,107 @@ impl Carried {
     }
 }
 
+/// The inertia tensor of a [`FusedBody`] about its centre of mass, in the frame it moves
+/// with, in the cheapest form that holds it exactly (to round-off).
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Inertia {
+    /// A point mass.
+    Zero,
+    /// `I_t 1 + (I_a - I_t) a a^T`: a beam, a rod, two points (`a` unit).
+    Axial {
+        transverse: f64,
+        axial: f64,
+        axis: Vector3<f64>,
+    },
+    General(Matrix3<f64>),
+}
+
+/// Relative difference of two principal moments under which a tensor is taken as
+/// [`Inertia::Axial`].
+const EQUAL_MOMENTS: f64 = 1e-13;
+
+impl Inertia {
+    fn new(tensor: &Matrix3<f64>) -> Self {
+        let eigen = tensor.symmetric_eigen();
+        let mut order = [0, 1, 2];
+        order.sort_by(|&a, &b| eigen.eigenvalues[a].total_cmp(&eigen.eigenvalues[b]));
+        let [low, mid, high] = order.map(|k| eigen.eigenvalues[k]);
+        let scale = high.abs();
+        if scale == 0.0 {
+            return Self::Zero;
+        }
+        let equal = |a: f64, b: f64| (a - b).abs() <= EQUAL_MOMENTS * scale;
+        let axial = |k: usize, transverse: f64| {
+            let axis: Vector3<f64> = eigen.eigenvectors.column(order[k]).normalize();
+            Self::Axial {
+                transverse,
+                axial: eigen.eigenvalues[order[k]],
+                axis,
+            }
+        };
+        if equal(low, mid) {
+            axial(2, 0.5 * (low + mid))
+        } else if equal(mid, high) {
+            axial(0, 0.5 * (mid + high))
+        } else {
+            Self::General(*tensor)
+        }
+    }
+
+    /// `(I w, I alpha)` in base axes for the frame rotation `r`.
+    #[inline]
+    fn times(
+        &self,
+        r: &UnitQuaternion<f64>,
+        w: &Vector3<f64>,
+        alpha: &Vector3<f64>,
+    ) -> (Vector3<f64>, Vector3<f64>) {
+        match self {
+            Self::Zero => (Vector3::zeros(), Vector3::zeros()),
+            Self::Axial {
+                transverse,
+                axial,
+                axis,
+            } => {
+                let a = r * axis;
+                let d = axial - transverse;
+                (
+                    w * *transverse + a * (d * a.dot(w)),
+                    alpha * *transverse + a * (d * a.dot(alpha)),
+                )
+            }
+            Self::General(tensor) => {
+                let m = r.to_rotation_matrix();
+                let m = m.matrix();
+                (m * (tensor * m.tr_mul(w)), m * (tensor * m.tr_mul(alpha)))
+            }
+        }
+    }
+}
+
+/// A body as the fused evaluation moves it: with the frame of the joint after its link
+/// (a link) or its own frame (a bar, the platform), `place` being its own frame in that one.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) struct FusedBody {
+    mass: f64,
+    centre_of_mass: Vector3<f64>,
+    inertia: Inertia,
+    place: Isometry3<f64>,
+}
+
+impl FusedBody {
+    pub(super) fn new(body: &RigidBody, place: &Isometry3<f64>) -> Self {
+        let r = place.rotation.to_rotation_matrix();
+        let tensor = r.matrix() * body.inertia() * r.matrix().transpose();
+        Self {
+            mass: body.mass(),
+            centre_of_mass: place.transform_point(&body.centre_of_mass().into()).coords,
+            inertia: Inertia::new(&(0.5 * (tensor + tensor.transpose()))),
+            place: *place,
+        }
+    }
+}
+
 /// The sums of one evaluation, and the gravity and wrenches they need.
 struct Sums<'a, const N: usize> {
     sample: DynamicsSample<N>,
@@ -135,25 +236,23 @@ struct Sums<'a, const N: usize> {
 
 impl<const N: usize> Sums<'_, N> {
     /// Adds the energies, energy rate, shaking force and momentum of body `index` (`body`,
-    /// frame `frame`, moving with `motion`) and the external power on it; returns its spatial
-    /// wrench (module documentation).
+    /// moving with the frame `frame` and its motion `motion`) and the external power on it;
+    /// returns its spatial wrench (module documentation).
     #[inline]
     fn body(
         &mut self,
         index: usize,
-        body: &RigidBody,
+        body: &FusedBody,
         frame: &Isometry3<f64>,
         motion: &Carried,
     ) -> Spatial {
-        let m = body.mass();
+        let m = body.mass;
         let (w, v0) = (motion.velocity.angular, motion.velocity.linear);
         let (alpha, a0) = (motion.acceleration.angular, motion.acceleration.linear);
-        let c = frame.translation.vector + frame.rotation * body.centre_of_mass();
+        let c = frame.translation.vector + frame.rotation * body.centre_of_mass;
         let vc = v0 + w.cross(&c);
         let ac = a0 + alpha.cross(&c) + w.cross(&vc);
-        let r = frame.rotation.to_rotation_matrix();
-        let inertia: Matrix3<f64> = r.matrix() * body.inertia() * r.matrix().transpose();
-        let (i_w, i_alpha) = (inertia * w, inertia * alpha);
+        let (i_w, i_alpha) = body.inertia.times(&frame.rotation, &w, &alpha);
         let force = (ac - self.g) * m;
         let s = &mut self.sample;
         s.kinetic_energy += 0.5 * (m * vc.norm_squared() + w.dot(&i_w));
@@ -166,7 +265,9 @@ impl<const N: usize> Sums<'_, N> {
             linear: force,
         };
         for e in self.wrenches.iter().filter(|e| e.body() == index) {
-            let p = frame.translation.vector + frame.rotation * e.point();
+            let p = frame
+                .transform_point(&body.place.transform_point(&e.point().into()))
+                .coords;
             let (f, n) = (e.force(), e.moment());
             s.external_power += f.dot(&(v0 + w.cross(&p))) + n.dot(&w);
             wrench.angular -= n + p.cross(&f);
@@ -214,7 +315,7 @@ impl<const N: usize> ChainDynamics<N> {
                     linear: a - alpha.cross(&o) - w.cross(&v),
                 },
             };
-            let wrench = sums.body(index, &self.bodies[index], pose, &carried);
+            let wrench = sums.body(index, &self.fused[index], pose, &carried);
             for (j, (w, v)) in motion.platform_rates.iter().enumerate() {
                 let twist = Spatial {
                     angular: *w,
@@ -277,7 +378,7 @@ impl<const N: usize> ChainDynamics<N> {
                             let moved = frame.moved(&bar, qdot[k], qddot[k], &Spatial::ZERO);
                             let place = Isometry3::from_parts(hinge.into(), turn);
                             let index = first + side;
-                            let wrench = sums.body(index, &self.bodies[index], &place, &moved);
+                            let wrench = sums.body(index, &self.fused[index], &place, &moved);
                             forces[k] += bar.dot(&wrench);
                             if let Some(before) = k.checked_sub(1) {
                                 carried_by[before].add(&wrench);
@@ -290,8 +391,7 @@ impl<const N: usize> ChainDynamics<N> {
             frame = frame.moved(&s, qdot[k], qddot[k], &bias);
             twists[k] = s;
             if let Some(index) = step.link {
-                let place = next * step.unplace;
-                let wrench = sums.body(index, &self.bodies[index], &place, &frame);
+                let wrench = sums.body(index, &self.fused[index], next, &frame);
                 carried_by[k].add(&wrench);
             }
         }

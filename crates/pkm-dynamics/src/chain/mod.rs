@@ -57,9 +57,6 @@ struct Step {
     bars: Option<(usize, [Vector3<f64>; 2])>,
     /// Body index of the link carried by the joint whose last coordinate this is.
     link: Option<usize>,
-    /// The inverse of the placement after the coordinate: the link's frame from the next
-    /// joint frame.
-    unplace: Isometry3<f64>,
 }
 
 /// Rigid-body model of any [`ChainMechanism`] whose description gives inertias (see the
@@ -74,6 +71,8 @@ pub struct ChainDynamics<const N: usize> {
     mechanism: ChainMechanism<N>,
     gravity: Gravity,
     bodies: Vec<RigidBody>,
+    /// The bodies as the fused evaluation moves them.
+    fused: Vec<fused::FusedBody>,
     list: Vec<ChainBody>,
     steps: Vec<Vec<Step>>,
     /// Index of the platform body, if it has a mass.
@@ -92,6 +91,8 @@ impl<const N: usize> ChainDynamics<N> {
         let mut bodies = Vec::new();
         let mut list = Vec::new();
         let mut steps = Vec::with_capacity(N);
+        // each body's frame in the frame the fused recursion moves it with
+        let mut places = Vec::new();
         for (i, leg) in model.legs().iter().enumerate() {
             let mut plan = Vec::with_capacity(leg.coordinate_count());
             for k in 0..leg.coordinate_count() {
@@ -99,7 +100,6 @@ impl<const N: usize> ChainDynamics<N> {
                 let mut step = Step {
                     bars: None,
                     link: None,
-                    unplace: leg.placement(k).inverse(),
                 };
                 if let (Some(pa), Motion::Parallelogram { axis, bar }) =
                     (leg.parallelogram_bars(joint), leg.motion(k))
@@ -114,6 +114,7 @@ impl<const N: usize> ChainDynamics<N> {
                         step.bars = Some((bodies.len(), [-across, across]));
                         bodies.extend([rigid, rigid]);
                         list.extend([body(0), body(1)]);
+                        places.extend([Isometry3::identity(); 2]);
                     }
                 }
                 let last = leg.coordinates_of_joint(joint).end == k + 1;
@@ -123,6 +124,8 @@ impl<const N: usize> ChainDynamics<N> {
                         step.link = Some(bodies.len());
                         bodies.push(rigid);
                         list.push(which);
+                        // the link's frame in the next joint frame
+                        places.push(leg.placement(k).inverse());
                     }
                 }
                 plan.push(step);
@@ -132,6 +135,7 @@ impl<const N: usize> ChainDynamics<N> {
         let platform = platform_body(&mechanism)?.map(|rigid| {
             bodies.push(rigid);
             list.push(ChainBody::Platform);
+            places.push(Isometry3::identity());
             bodies.len() - 1
         });
         if bodies.is_empty() {
@@ -139,10 +143,16 @@ impl<const N: usize> ChainDynamics<N> {
                 mechanism: model.description().name.clone(),
             });
         }
+        let fused = bodies
+            .iter()
+            .zip(&places)
+            .map(|(body, place)| fused::FusedBody::new(body, place))
+            .collect();
         Ok(Self {
             mechanism,
             gravity,
             bodies,
+            fused,
             list,
             steps,
             platform,

@@ -6,6 +6,7 @@ use nalgebra::{
 };
 
 use super::link::{Link, ParallelogramBars};
+use super::mechanism::LegFrames;
 use super::model::MAX_LEG_COORDINATES as MAX;
 use super::space::Twist;
 use crate::linalg::solve;
@@ -110,6 +111,12 @@ pub struct LegCoordinates {
 }
 
 impl LegCoordinates {
+    /// No coordinate.
+    pub(crate) const EMPTY: Self = Self {
+        values: [0.0; MAX],
+        count: 0,
+    };
+
     /// The coordinate values.
     #[must_use]
     pub fn as_slice(&self) -> &[f64] {
@@ -199,10 +206,7 @@ fn cholesky(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
     // u[k][i] = L_ik: row k of L^T, so that both solves run along contiguous rows
     let mut u = [[0.0; MAX]; MAX];
     for j in 0..n {
-        let mut d = h[(j, j)];
-        for k in 0..j {
-            d -= u[k][j] * u[k][j];
-        }
+        let d = h[(j, j)] - u[..j].iter().map(|row| row[j] * row[j]).sum::<f64>();
         if d.is_nan() || d <= SINGULAR_PIVOT * scale {
             return None;
         }
@@ -210,10 +214,7 @@ fn cholesky(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
         // the diagonal holds 1 / L_jj: the solves multiply instead of dividing
         u[j][j] = inv;
         for i in j + 1..n {
-            let mut s = h[(i, j)];
-            for k in 0..j {
-                s -= u[k][i] * u[k][j];
-            }
+            let s = h[(i, j)] - u[..j].iter().map(|row| row[i] * row[j]).sum::<f64>();
             u[j][i] = s * inv;
         }
     }
@@ -750,32 +751,41 @@ impl Leg {
     /// The passive coordinates that close the leg on `target` (or come closest, in the least
     /// squares sense) with the actuated coordinate at `actuated`.
     pub(crate) fn passive(&self, target: &Isometry3<f64>, actuated: f64, l: f64) -> LegCoordinates {
-        self.passive_frames(target, actuated, l).0
+        let mut out = LegFrames::EMPTY;
+        self.passive_into(target, actuated, l, &mut out);
+        out.coordinates
     }
 
-    /// [`passive`](Self::passive), with the joint frames and the end frame at the result (as
-    /// [`frames`](Self::frames) gives them) and its closure error against `target` (as
-    /// [`closure_error`](Self::closure_error) gives it).
-    pub(crate) fn passive_frames(
+    /// [`passive`](Self::passive), written to `out` with the joint frames and the end frame at
+    /// the result (as [`frames`](Self::frames) gives them) and its closure error against
+    /// `target` (as [`closure_error`](Self::closure_error) gives it).
+    pub(crate) fn passive_into(
         &self,
         target: &Isometry3<f64>,
         actuated: f64,
         l: f64,
-    ) -> (LegCoordinates, [Isometry3<f64>; MAX], Isometry3<f64>, Twist) {
-        if let Some((q, pre, end)) = self
+        out: &mut LegFrames,
+    ) {
+        if let Some((q, end)) = self
             .passive_form
-            .and_then(|form| form.solve(self, target, actuated))
+            .and_then(|form| form.solve(self, target, actuated, &mut out.joints))
         {
             let error = self.frame_error(&end, target);
             let scaled = error.fixed_rows::<3>(0).norm_squared()
                 + error.fixed_rows::<3>(3).norm_squared() / (l * l);
             if scaled <= 1e-20 {
-                return (q, pre, end, error);
+                (out.coordinates, out.end, out.closure_error) = (q, end, error);
+                return;
             }
         }
         let q = self.passive_numeric(target, actuated, l);
         let (pre, end) = self.frames(&q);
-        (q, pre, end, self.frame_error(&end, target))
+        *out = LegFrames {
+            coordinates: q,
+            joints: pre,
+            end,
+            closure_error: self.frame_error(&end, target),
+        };
     }
 
     /// [`passive`](Self::passive) by the damped Gauss-Newton solver, from the first of

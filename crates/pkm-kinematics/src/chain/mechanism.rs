@@ -189,18 +189,17 @@ impl<const N: usize> ChainMechanism<N> {
 
     /// [`leg_frames`](Self::leg_frames) for the platform `platform` (checked inputs).
     fn frames_at(&self, platform: &Platform<N>, q: &Vector<N>) -> [LegFrames; N] {
+        let mut legs = [LegFrames::EMPTY; N];
+        self.frames_into(platform, q, &mut legs);
+        legs
+    }
+
+    /// [`frames_at`](Self::frames_at), written to `legs`.
+    fn frames_into(&self, platform: &Platform<N>, q: &Vector<N>, legs: &mut [LegFrames; N]) {
         let l = self.model.characteristic_length();
-        std::array::from_fn(|i| {
-            let leg = &self.model.legs()[i];
-            let target = &platform.targets[i];
-            let (coordinates, joints, end, closure_error) = leg.passive_frames(target, q[i], l);
-            LegFrames {
-                coordinates,
-                joints,
-                end,
-                closure_error,
-            }
-        })
+        for (i, (leg, out)) in self.model.legs().iter().zip(legs).enumerate() {
+            leg.passive_into(&platform.targets[i], q[i], l, out);
+        }
     }
 
     /// The coordinates of every leg at the pose `x` in working mode `mode` (the inverse
@@ -352,27 +351,25 @@ impl<const N: usize> ChainMechanism<N> {
         let platform = self.platform(x);
         let motion = self.platform_motion(&platform, x, xdot, xddot);
         let l = self.model.characteristic_length();
-        let legs = self.frames_at(&platform, q);
-        let mut rate_jacobians = [SMatrix::<f64, MAX_LEG_COORDINATES, N>::zeros(); N];
-        let mut rates = [LegCoordinates::default(); N];
-        let mut accelerations = [LegCoordinates::default(); N];
-        for (i, (leg, f)) in self.model.legs().iter().zip(&legs).enumerate() {
-            // the leg's frames and twists once, for its rates and its accelerations
-            let at = leg.at(&f.coordinates, &f.joints, &f.end, l);
-            rate_jacobians[i] = at.rate_jacobian(&platform.twists(i));
-            rates[i] = leg.coordinates_of((rate_jacobians[i] * xdot).as_slice());
-            accelerations[i] = leg.accelerations_at(&at, &rates[i], &motion);
-        }
-        Ok(ChainMotion {
+        let mut out = ChainMotion {
             pose: self.model.space().pose(x.as_slice()),
             platform_rates: platform.rates,
             platform_velocity: (motion.omega, motion.velocity),
             platform_acceleration: (motion.omega_dot, motion.acceleration),
-            legs,
-            rate_jacobians,
-            rates,
-            accelerations,
-        })
+            legs: [LegFrames::EMPTY; N],
+            rate_jacobians: [SMatrix::zeros(); N],
+            rates: [LegCoordinates::default(); N],
+            accelerations: [LegCoordinates::default(); N],
+        };
+        self.frames_into(&platform, q, &mut out.legs);
+        for (i, (leg, f)) in self.model.legs().iter().zip(&out.legs).enumerate() {
+            // the leg's frames and twists once, for its rates and its accelerations
+            let at = leg.at(&f.coordinates, &f.joints, &f.end, l);
+            out.rate_jacobians[i] = at.rate_jacobian(&platform.twists(i));
+            out.rates[i] = leg.coordinates_of((out.rate_jacobians[i] * xdot).as_slice());
+            out.accelerations[i] = leg.accelerations_at(&at, &out.rates[i], &motion);
+        }
+        Ok(out)
     }
 
     /// The working mode of the assembled configuration `(x, q)`: bit `i` is the sign of
@@ -450,6 +447,22 @@ pub struct LegFrames {
     /// the leg's attachment, as [`Leg::closure_error`](super::Leg::closure_error) gives it:
     /// zero when the leg is assembled.
     pub closure_error: nalgebra::Vector6<f64>,
+}
+
+impl LegFrames {
+    /// No coordinate, identity frames: a slot to write a leg's frames to.
+    pub(crate) const EMPTY: Self = Self {
+        coordinates: LegCoordinates::EMPTY,
+        joints: [Isometry3::from_parts(
+            nalgebra::Translation3::new(0.0, 0.0, 0.0),
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
+        ); MAX_LEG_COORDINATES],
+        end: Isometry3::from_parts(
+            nalgebra::Translation3::new(0.0, 0.0, 0.0),
+            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
+        ),
+        closure_error: nalgebra::Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
 }
 
 /// The motion of a [`ChainMechanism`] at one state ([`ChainMechanism::motion`]), base frame.

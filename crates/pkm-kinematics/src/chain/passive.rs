@@ -86,20 +86,20 @@ fn two_rotations_onto(
 }
 
 /// The frames of a leg walked from its base, coordinate after coordinate.
-struct Walk {
+struct Walk<'a> {
     /// The joint frame of coordinate `next` (the end frame once every coordinate is walked).
     frame: Isometry3<f64>,
     next: usize,
     /// The joint frames of the coordinates walked so far.
-    pre: [Isometry3<f64>; super::MAX_LEG_COORDINATES],
+    pre: &'a mut [Isometry3<f64>; super::MAX_LEG_COORDINATES],
 }
 
-impl Walk {
-    fn new(leg: &Leg) -> Self {
+impl<'a> Walk<'a> {
+    fn new(leg: &Leg, pre: &'a mut [Isometry3<f64>; super::MAX_LEG_COORDINATES]) -> Self {
         Self {
             frame: leg.base,
             next: 0,
-            pre: [Isometry3::identity(); super::MAX_LEG_COORDINATES],
+            pre,
         }
     }
 
@@ -116,21 +116,18 @@ impl Walk {
 
 impl ClosedPassive {
     /// The coordinates of `leg` with the actuated one at `actuated` and the passive ones in
-    /// closed form for the end frame `target` (not checked: see [`Leg`]), with the joint
-    /// frames and the end frame there (as [`Leg::frames`] gives them).
+    /// closed form for the end frame `target` (not checked: see [`Leg`]), with the end frame
+    /// there and the joint frames written to `pre` (as [`Leg::frames`] gives them).
     pub(crate) fn solve(
         &self,
         leg: &Leg,
         target: &Isometry3<f64>,
         actuated: f64,
-    ) -> Option<(
-        LegCoordinates,
-        [Isometry3<f64>; super::MAX_LEG_COORDINATES],
-        Isometry3<f64>,
-    )> {
+        pre: &mut [Isometry3<f64>; super::MAX_LEG_COORDINATES],
+    ) -> Option<(LegCoordinates, Isometry3<f64>)> {
         let mut q = leg.coordinates_from(&[]);
         q.values_mut()[leg.actuated] = actuated;
-        let mut walk = Walk::new(leg);
+        let mut walk = Walk::new(leg, pre);
         if self.pivots > 0 {
             let first = self.pivot[0];
             walk.to(leg, &q, first);
@@ -174,7 +171,7 @@ impl ClosedPassive {
             }
         }
         walk.to(leg, &q, leg.coordinate_count());
-        Some((q, walk.pre, walk.frame))
+        Some((q, walk.frame))
     }
 }
 
@@ -260,8 +257,9 @@ pub(crate) fn recognize(leg: &Leg, l: f64) -> Option<ClosedPassive> {
     // the closed form must close the leg where the leg is assembled
     let closes = samples(leg, l).all(|q| {
         let (_, target) = leg.frames(&q);
-        form.solve(leg, &target, q[a])
-            .is_some_and(|(solved, pre, end)| {
+        let mut pre = [Isometry3::identity(); super::MAX_LEG_COORDINATES];
+        form.solve(leg, &target, q[a], &mut pre)
+            .is_some_and(|(solved, end)| {
                 // the frames walked are the leg's at the solution
                 if (pre, end) != leg.frames(&solved) {
                     return false;
