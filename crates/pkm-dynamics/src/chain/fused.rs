@@ -409,6 +409,36 @@ mod tests {
     use super::*;
 
     #[test]
+    fn every_inertia_form_is_the_tensor() {
+        let r = UnitQuaternion::from_scaled_axis(Vector3::new(0.4, -1.1, 0.7));
+        let (w, alpha) = (Vector3::new(0.3, -2.0, 1.2), Vector3::new(-5.0, 0.7, 2.2));
+        let rod_axis = Vector3::new(1.0, 2.0, -0.5).normalize();
+        let rod = (Matrix3::identity() - rod_axis * rod_axis.transpose()) * 0.02;
+        let general = Matrix3::new(0.3, 0.01, -0.02, 0.01, 0.2, 0.03, -0.02, 0.03, 0.25);
+        let cases = [
+            (Matrix3::zeros(), "zero"),
+            (rod, "axial"),
+            (Matrix3::from_diagonal(&Vector3::new(0.1, 0.1, 0.15)), "axial"),
+            (Matrix3::identity() * 0.5, "axial"),
+            (general, "general"),
+        ];
+        for (tensor, form) in cases {
+            let inertia = Inertia::new(&tensor);
+            let kind = match inertia {
+                Inertia::Zero => "zero",
+                Inertia::Axial { .. } => "axial",
+                Inertia::General(_) => "general",
+            };
+            assert_eq!(kind, form, "{tensor}");
+            let m = r.to_rotation_matrix();
+            let world = m.matrix() * tensor * m.matrix().transpose();
+            let (i_w, i_alpha) = inertia.times(&r, &w, &alpha);
+            assert!((i_w - world * w).norm() <= 1e-14 * (world * w).norm().max(1e-300));
+            assert!((i_alpha - world * alpha).norm() <= 1e-14 * (world * alpha).norm().max(1e-300));
+        }
+    }
+
+    #[test]
     fn the_motion_cross_product_is_the_derivative_of_a_carried_twist() {
         // a unit rotation about z through (1, 0, 0), carried by a rotation about x at rate 2:
         // d/dt S = [V, S] (finite difference of the turned twist)

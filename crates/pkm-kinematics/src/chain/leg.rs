@@ -100,6 +100,26 @@ pub(crate) struct Coordinate {
     pub(crate) joint: usize,
 }
 
+impl Coordinate {
+    /// The next joint frame from the joint frame `frame` at the value `q`:
+    /// `frame * motion(q) * after`, with the motion's zero translation or rotation skipped.
+    #[inline]
+    pub(crate) fn advance(&self, frame: &Isometry3<f64>, q: f64) -> Isometry3<f64> {
+        let (rotation, shift) = match self.motion {
+            Motion::Revolute(_) => (
+                frame.rotation * self.motion.unit_transform(q).rotation,
+                Vector3::zeros(),
+            ),
+            Motion::Prismatic(axis) => (frame.rotation, axis * q),
+            Motion::Parallelogram { axis, bar } => (frame.rotation, turned_bar(&axis, &bar, q)),
+        };
+        let origin = frame.translation.vector
+            + frame.rotation * shift
+            + rotation * self.after.translation.vector;
+        Isometry3::from_parts(origin.into(), rotation * self.after.rotation)
+    }
+}
+
 /// The values of the coordinates of one leg (m or rad), in chain order from the base: one per
 /// R, P, Pa joint, two per U (first axis, second axis) and C (rotation, translation), none for
 /// a final S. Fixed capacity ([`MAX_LEG_COORDINATES`](super::MAX_LEG_COORDINATES)): no
@@ -489,7 +509,7 @@ impl Leg {
         let mut frame = self.base;
         for (k, c) in self.coordinates.iter().enumerate() {
             pre[k] = frame;
-            frame = frame * c.motion.unit_transform(q.values[k]) * c.after;
+            frame = c.advance(&frame, q.values[k]);
         }
         (pre, frame)
     }
@@ -1168,6 +1188,30 @@ mod tests {
                 let (fast, general) = (motion.unit_transform(q), motion.transform(q));
                 assert!((fast.translation.vector - general.translation.vector).norm() < 1e-15);
                 assert!(fast.rotation.angle_to(&general.rotation) < 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn advancing_a_frame_is_the_product_of_the_transforms() {
+        let axis = Vector3::new(0.3, -0.4, 0.5).normalize();
+        let bar = axis.cross(&Vector3::new(1.0, 0.2, -0.1)) * 0.31;
+        let frame = Isometry3::new(Vector3::new(0.1, -0.2, 0.3), Vector3::new(0.5, 0.1, -0.7));
+        let after = Isometry3::new(Vector3::new(-0.05, 0.2, 0.01), Vector3::new(-0.2, 0.3, 0.1));
+        for motion in [
+            Motion::Revolute(axis),
+            Motion::Prismatic(axis),
+            Motion::Parallelogram { axis, bar },
+        ] {
+            let c = Coordinate {
+                motion,
+                after,
+                joint: 0,
+            };
+            for q in [-1.3, 0.0, 0.8] {
+                let (fast, product) = (c.advance(&frame, q), frame * motion.transform(q) * after);
+                assert!((fast.translation.vector - product.translation.vector).norm() < 1e-15);
+                assert!(fast.rotation.angle_to(&product.rotation) < 1e-15);
             }
         }
     }

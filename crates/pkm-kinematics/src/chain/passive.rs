@@ -108,7 +108,7 @@ impl<'a> Walk<'a> {
         while self.next < to {
             let c = &leg.coordinates[self.next];
             self.pre[self.next] = self.frame;
-            self.frame = self.frame * c.motion.unit_transform(q[self.next]) * c.after;
+            self.frame = c.advance(&self.frame, q[self.next]);
             self.next += 1;
         }
     }
