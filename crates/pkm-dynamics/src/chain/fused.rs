@@ -1,37 +1,5 @@
 //! [`ChainDynamics`]' own [`InverseDynamics::evaluate`](crate::InverseDynamics::evaluate):
-//! the virtual work of the module documentation summed per leg coordinate instead of per
-//! body, with no body Jacobian.
-//!
-//! # Spatial form (base frame, SI units)
-//! Every motion is a spatial twist `V = (omega; v_0)`, `v_0` the velocity of the body point
-//! at the base origin, and every load a spatial wrench `W = (n_0; f)`, `n_0` the moment
-//! about the base origin; the power `V . W = omega . n_0 + v_0 . f` needs no common point.
-//! Along a leg, from its base at rest, coordinate `k` with the spatial twist `S_k` per unit
-//! rate (from its joint frame `(R_k, o_k)` of [`ChainMotion::legs`], `s = R_k axis`):
-//! * revolute `S_k = (s; o_k x s)`, prismatic `S_k = (0; s)`, parallelogram
-//!   `S_k = (0; s x r)` with `r = R_k Rot(axis, q) bar` the far side's shift (from the joint
-//!   frames: `o_(k+1) - o_k - R_k p_k`, `p_k` the placement after the coordinate);
-//! * `V_k = V_(k-1) + S_k qdot_k`, `A_k = A_(k-1) + S_k qddot_k + [V_(k-1), S_k] qdot_k`
-//!   (the motion cross product `[(w; v), (s_w; s_v)] = (w x s_w; w x s_v + v x s_w)`), plus
-//!   `(0; s x (s x r)) qdot_k^2` for a parallelogram, whose `S_k` turns with its own angle
-//!   (as [`Leg`]'s accelerations);
-//! * a parallelogram's bar turns about `s` through its own hinge `p_b = o_k + R_k offset`:
-//!   `S_b = (s; p_b x s)` instead of `S_k`.
-//!
-//! A body of mass `m`, centre of mass `c` and inertia `I` (base axes) moving with `(V, A)`:
-//! `v_c = v_0 + omega x c`, `a_c = a_0 + alpha x c + omega x v_c`, and its wrench (inertia
-//! minus gravity minus the external wrenches on it) is `f = m (a_c - g) - sum f_e`,
-//! `n_0 = I alpha + omega x I omega + c x m (a_c - g) - sum (n_e + p_e x f_e)`.
-//!
-//! # Virtual work
-//! A body carried by coordinates `0..=k` of leg `i` moves with `sum_(j<=k) S_j qdot_j` and
-//! `qdot_j = g_j qdot_a` (`g_j = L_j A^-1 B`, [`ChainMotion::rate_jacobians`]), so
-//! `tau = sum_bodies J^T W = (A^-1 B)^T (sum_i L_i^T Q_i + P^T W_p)` with the generalized
-//! force of every coordinate `Q_k = S_k . sum_(bodies carried by k) W` (a backward sum along
-//! the leg; a bar adds `S_b . W_b` to its parallelogram's coordinate and `W_b` to the ones
-//! before), `W_p` the platform's wrench and `P` its spatial twists per unit operational
-//! rate. The energies, energy rate, shaking force and momentum are the sums of
-//! [`virtual_work`](crate::virtual_work); both give the same sample (tests/chain.rs).
+//! the spatial recursion of the [parent module's documentation](super) ("Evaluation").
 
 use nalgebra::{Isometry3, Matrix3, SMatrix, UnitQuaternion, Vector3};
 use pkm_kinematics::Vector;
@@ -418,7 +386,10 @@ mod tests {
         let cases = [
             (Matrix3::zeros(), "zero"),
             (rod, "axial"),
-            (Matrix3::from_diagonal(&Vector3::new(0.1, 0.1, 0.15)), "axial"),
+            (
+                Matrix3::from_diagonal(&Vector3::new(0.1, 0.1, 0.15)),
+                "axial",
+            ),
             (Matrix3::identity() * 0.5, "axial"),
             (general, "general"),
         ];

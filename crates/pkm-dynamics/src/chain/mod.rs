@@ -33,6 +33,42 @@
 //!
 //! The platform moves with the operational coordinates: its twist per unit rate of each
 //! coordinate, times `A^-1 B`, is its Jacobian.
+//!
+//! # Evaluation
+//! [`InverseDynamics::evaluate`] does not go through the body Jacobians: it sums the virtual
+//! work per leg coordinate, on the frames [`ChainMotion::legs`] already holds.
+//!
+//! **Spatial form** (base frame, SI units). Every motion is a spatial twist `V = (omega; v_0)`, `v_0` the velocity of the body point
+//! at the base origin, and every load a spatial wrench `W = (n_0; f)`, `n_0` the moment
+//! about the base origin; the power `V . W = omega . n_0 + v_0 . f` needs no common point.
+//! Along a leg, from its base at rest, coordinate `k` with the spatial twist `S_k` per unit
+//! rate (from its joint frame `(R_k, o_k)` of [`ChainMotion::legs`], `s = R_k axis`):
+//! * revolute `S_k = (s; o_k x s)`, prismatic `S_k = (0; s)`, parallelogram
+//!   `S_k = (0; s x r)` with `r = R_k Rot(axis, q) bar` the far side's shift (from the joint
+//!   frames: `o_(k+1) - o_k - R_k p_k`, `p_k` the placement after the coordinate);
+//! * `V_k = V_(k-1) + S_k qdot_k`, `A_k = A_(k-1) + S_k qddot_k + [V_(k-1), S_k] qdot_k`
+//!   (the motion cross product `[(w; v), (s_w; s_v)] = (w x s_w; w x s_v + v x s_w)`), plus
+//!   `(0; s x (s x r)) qdot_k^2` for a parallelogram, whose `S_k` turns with its own angle
+//!   (as [`Leg`]'s accelerations);
+//! * a parallelogram's bar turns about `s` through its own hinge `p_b = o_k + R_k offset`:
+//!   `S_b = (s; p_b x s)` instead of `S_k`.
+//!
+//! A body of mass `m`, centre of mass `c` and inertia `I` (base axes) moving with `(V, A)`:
+//! `v_c = v_0 + omega x c`, `a_c = a_0 + alpha x c + omega x v_c`, and its wrench (inertia
+//! minus gravity minus the external wrenches on it) is `f = m (a_c - g) - sum f_e`,
+//! `n_0 = I alpha + omega x I omega + c x m (a_c - g) - sum (n_e + p_e x f_e)`.
+//!
+//! **Virtual work.** A body carried by coordinates `0..=k` of leg `i` moves with `sum_(j<=k) S_j qdot_j` and
+//! `qdot_j = g_j qdot_a` (`g_j = L_j A^-1 B`, [`ChainMotion::rate_jacobians`]), so
+//! `tau = sum_bodies J^T W = (A^-1 B)^T (sum_i L_i^T Q_i + P^T W_p)` with the generalized
+//! force of every coordinate `Q_k = S_k . sum_(bodies carried by k) W` (a backward sum along
+//! the leg; a bar adds `S_b . W_b` to its parallelogram's coordinate and `W_b` to the ones
+//! before), `W_p` the platform's wrench and `P` its spatial twists per unit operational
+//! rate. The energies, energy rate, shaking force and momentum are the sums of
+//! [`virtual_work`](crate::inverse::virtual_work); both give the same sample (tests/validation.rs,
+//! with a wrench on every body). The inertia of each body is kept in the frame it moves
+//! with (a link's in the next joint frame) as a point, an axisymmetric tensor
+//! `I_t 1 + (I_a - I_t) a a^T` (beams, rods, two points) or a general one, whichever holds it.
 
 mod bodies;
 mod fused;
@@ -62,8 +98,11 @@ struct Step {
 /// Rigid-body model of any [`ChainMechanism`] whose description gives inertias (see the
 /// [module documentation](self) for the bodies, their frames and the recursion).
 ///
-/// [`InverseDynamics`] is the generic virtual work; energies, power, shaking forces and mass
-/// matrices follow. The reference descriptions `examples/mechanisms/prr3_dynamics.toml` and
+/// [`InverseDynamics::evaluate`] is the virtual work summed per leg coordinate by the
+/// spatial recursion of the module `fused` (no body Jacobian), equal to the generic
+/// [`virtual_work`](crate::inverse::virtual_work) over
+/// [`for_each_body_motion`](BodyKinematics::for_each_body_motion) (tests/validation.rs);
+/// energies, power, shaking forces and mass matrices follow. The reference descriptions `examples/mechanisms/prr3_dynamics.toml` and
 /// `orthoglide_dynamics.toml` equal [`Prr3Dynamics`](crate::Prr3Dynamics) and
 /// [`OrthoglideDynamics`](crate::OrthoglideDynamics) (tests/chain.rs).
 #[derive(Clone, Debug, PartialEq)]
@@ -404,10 +443,11 @@ impl<const N: usize> InverseDynamics<N> for ChainDynamics<N> {
         self.gravity
     }
 
-    /// The virtual work summed per leg coordinate ([`fused`]'s spatial recursion, no body
-    /// Jacobian): the same sample as [`virtual_work`](crate::virtual_work) over
-    /// [`for_each_body_motion`](BodyKinematics::for_each_body_motion) (tests/chain.rs), a
-    /// few times faster.
+    /// The virtual work summed per leg coordinate (the spatial recursion of the
+    /// [module documentation](crate::chain), no body Jacobian): the same sample as
+    /// [`virtual_work`](crate::inverse::virtual_work) over
+    /// [`for_each_body_motion`](BodyKinematics::for_each_body_motion) (tests/validation.rs),
+    /// faster (`docs/performance/dynamics.md`).
     ///
     /// # Errors
     /// Those of [`InverseDynamics::evaluate`].
