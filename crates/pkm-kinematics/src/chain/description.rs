@@ -294,9 +294,18 @@ pub struct OperationalDescription {
 
 /// A complete mechanism description: named parameters, operational space, legs.
 ///
-/// Read one from TOML with [`MechanismDescription::from_toml_str`] or
-/// [`ChainModel::from_toml_file`](super::ChainModel::from_toml_file) (feature `serde`); check it with
-/// [`ChainModel::new`](super::ChainModel::new).
+#[cfg_attr(
+    feature = "serde",
+    doc = "Read one from TOML with [`MechanismDescription::from_toml_str`] or \
+           [`ChainModel::from_toml_file`](super::ChainModel::from_toml_file) (feature `serde`); \
+           check it with [`ChainModel::new`](super::ChainModel::new)."
+)]
+#[cfg_attr(
+    not(feature = "serde"),
+    doc = "Read one from TOML with `MechanismDescription::from_toml_str` or \
+           `ChainModel::from_toml_file` (feature `serde`); check it with \
+           [`ChainModel::new`](super::ChainModel::new)."
+)]
 #[derive(Clone, Debug, PartialEq)]
 #[cfg_attr(
     feature = "serde",

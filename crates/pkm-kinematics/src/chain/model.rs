@@ -21,8 +21,16 @@ use crate::mechanism::CoordinateKind;
 /// none): enough for any non-redundant leg of a spatial mechanism.
 pub const MAX_LEG_COORDINATES: usize = 6;
 
-/// Largest description file read by [`ChainModel::from_toml_file`] (bytes); descriptions are
-/// a few kB.
+#[cfg_attr(
+    feature = "serde",
+    doc = "Largest description file read by [`ChainModel::from_toml_file`] (bytes); \
+           descriptions are a few kB."
+)]
+#[cfg_attr(
+    not(feature = "serde"),
+    doc = "Largest description file read by `ChainModel::from_toml_file` (feature `serde`, \
+           bytes); descriptions are a few kB."
+)]
 pub const MAX_DESCRIPTION_BYTES: u64 = 1 << 20;
 
 /// A checked mechanism description with every formula evaluated: what
