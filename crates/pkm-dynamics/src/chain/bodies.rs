@@ -12,8 +12,11 @@ use crate::error::{DynamicsError, Result};
 /// [`ChainDynamics::bodies`](crate::BodyKinematics::bodies) (and of
 /// [`ExternalWrench`](crate::ExternalWrench)) is the position in
 /// [`ChainDynamics::body_list`](super::ChainDynamics::body_list).
+///
+/// Non-exhaustive: a new kind of described body (a new joint's parts) adds a variant.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+#[non_exhaustive]
 pub enum ChainBody {
     /// The link of joint `joint` of leg `leg` (frame: the joint's frame after its motion).
     Link {
