@@ -99,6 +99,9 @@ fn chain_orthoglide(c: &mut Criterion) {
     group.bench_function("ChainDynamics::evaluate", |b| {
         b.iter(|| chain.evaluate(black_box(&state), &[]))
     });
+    group.bench_function("ChainDynamics generic virtual work", |b| {
+        b.iter(|| virtual_work(&chain, black_box(&state), &[]))
+    });
     let mechanism = chain.mechanism();
     group.bench_function(
         "ChainMechanism::motion (leg coordinates, rates, accelerations)",
