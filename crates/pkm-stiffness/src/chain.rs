@@ -40,6 +40,34 @@
 //!   `rigid = true` (`platform = { rigid = true }`) when the leg's end is away from the
 //!   platform origin. The platform is otherwise rigid (its own beams are not modelled).
 //!
+//! # Compiled once, evaluated at each configuration
+//! [`ChainStiffness::new`] compiles the structure of every leg once and checks it there (the
+//! errors of a description are all reported by `new`): the sequence of its elements with
+//! everything that does not depend on the configuration,
+//! * each joint's coordinate, its axis in its joint frame, and its spring, the rigid
+//!   actuators left out;
+//! * each beam's ends and `section_y` in the frame it is fixed in (the next joint's frame for
+//!   a link's beams, which the link's fixed `to_next` places after them, the leg's end frame
+//!   for the platform link's), the rotation from its own axes to that frame and its
+//!   compliance (2.35) in its own axes (the section and the material checked and converted
+//!   once);
+//! * which links have extent (a link's extent is its fixed `to_next`, the platform link's
+//!   the leg's fixed attachment), hence which need a section, and which beams are the small
+//!   sides of a parallelogram;
+//! * a final spherical joint, and each parallelogram's joint and coordinate.
+//!
+//! At a configuration, [`ChainMechanism::leg_frames`] gives the legs' joint frames and end
+//! frames; [`StiffnessModel::cartesian_stiffness`] then evaluates each compiled leg without
+//! allocating: a joint's twist at the platform origin from its frame, a beam's compliance
+//! there from its frame's rotation (a 3x3 product with the beam's fixed rotation) and its
+//! tip, summed by 3x3 blocks into the compliance `S` of the leg's springs, the passive twists
+//! on the stack, and the block inverse of (2.33). A **parallelogram's loop** depends on its
+//! angle: it is rebuilt at each configuration from the compiled leg (the only allocating
+//! step, for the legs that have one) and reduced as above; the leg's serial parts use the
+//! compiled elements. [`ChainStiffness::vjm_model`] and [`ChainStiffness::msa_structure`]
+//! evaluate the same compiled legs into explicit paths (joints, beams and loops in base
+//! axes), so the structure's rules are written once.
+//!
 //! The MSA ([`ChainStiffness::msa_structure`]) assembles the same joints, beams and rigid
 //! offsets as a [`FrameStructure`] with the parallelograms as loops, condensed on the platform
 //! origin; the two agree to round-off ([`crate::validation`]). It needs a beam in every leg
@@ -48,11 +76,14 @@
 //! (a UPS leg with rigid links) has a VJM but no MSA
 //! ([`StiffnessError::UnsupportedDescription`]).
 
-use nalgebra::{Isometry3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
+use nalgebra::{Isometry3, Matrix3, Matrix6, Translation3, Unit, UnitQuaternion, Vector3, Vector6};
 use pkm_kinematics::chain::{
-    ChainMechanism, Leg as ChainLeg, LegCoordinates, Link, LinkBeam, Motion,
+    ChainMechanism, Leg as ChainLeg, LegCoordinates, LegFrames, Link, LinkBeam, Motion,
 };
 use pkm_kinematics::{Mechanism, Vector, WorkingMode};
+
+mod compiled;
+use compiled::{CompiledLeg, Springs};
 
 use crate::StiffnessModel;
 use crate::beam::Beam;
@@ -60,9 +91,7 @@ use crate::error::{Result, StiffnessError, ensure_finite};
 use crate::material::Material;
 use crate::msa::{FrameStructure, NodeId};
 use crate::section::CrossSection;
-use crate::vjm::{
-    JointAxis, Leg as VjmLeg, LegElement, VjmModel, smallest_relative_eigenvalue, spring_jacobian,
-};
+use crate::vjm::{JointAxis, Leg as VjmLeg, LegElement, VjmModel, smallest_relative_eigenvalue};
 
 /// Relative tolerance (to the characteristic length) under which two points coincide and a
 /// link has no extent.
@@ -91,11 +120,17 @@ struct BeamPart {
 }
 
 impl BeamPart {
-    /// The beam's frame at its loaded end: `x` along the beam, `y` the section's.
-    fn tip_frame(&self) -> Isometry3<f64> {
+    /// The rotation from the beam's axes (`x` along the beam, `y` the section's) to the
+    /// frame its points are given in.
+    fn tip_rotation(&self) -> Matrix3<f64> {
         let x = (self.to - self.from).normalize();
         let y = self.section_y;
-        let rotation = nalgebra::Rotation3::from_basis_unchecked(&[x, y, x.cross(&y)]);
+        Matrix3::from_columns(&[x, y, x.cross(&y)])
+    }
+
+    /// The beam's frame at its loaded end: `x` along the beam, `y` the section's.
+    fn tip_frame(&self) -> Isometry3<f64> {
+        let rotation = nalgebra::Rotation3::from_matrix_unchecked(self.tip_rotation());
         Isometry3::from_parts(
             Translation3::from(self.to),
             UnitQuaternion::from_rotation_matrix(&rotation),
@@ -178,6 +213,8 @@ impl Part {
 #[derive(Clone, Debug)]
 pub struct ChainStiffness<const N: usize> {
     robot: ChainMechanism<N>,
+    /// The structure of each leg, compiled once.
+    legs: Vec<CompiledLeg>,
 }
 
 impl<const N: usize> ChainStiffness<N> {
@@ -189,15 +226,16 @@ impl<const N: usize> ChainStiffness<N> {
     /// for a spring on a parallelogram or a parallelogram's half without any beam;
     /// [`StiffnessError::Parameter`] for a section or a material out of this crate's domains.
     pub fn new(robot: ChainMechanism<N>) -> Result<Self> {
-        let model = Self { robot };
-        // every body is checked once, at a configuration where the legs' frames are defined
-        for (i, leg) in model.robot.model().legs().iter().enumerate() {
-            let zeros = leg.coordinates_of(&[]);
-            let (pre, end) = leg.frames(&zeros);
-            let origin = end * leg.attachment().inverse();
-            model.leg_parts(i, leg, &zeros, &pre, &end, &origin.translation.vector)?;
-        }
-        Ok(model)
+        let model = robot.model();
+        let tol = COINCIDENT * model.characteristic_length();
+        let rigid_platform = model.platform_body().filter(|b| b.rigid);
+        let legs = model
+            .legs()
+            .iter()
+            .enumerate()
+            .map(|(i, leg)| CompiledLeg::new(i, leg, rigid_platform, tol))
+            .collect::<Result<Vec<_>>>()?;
+        Ok(Self { robot, legs })
     }
 
     /// The mechanism.
@@ -211,126 +249,40 @@ impl<const N: usize> ChainStiffness<N> {
         COINCIDENT * self.robot.model().characteristic_length()
     }
 
-    /// The path of every leg at the assembled configuration `(x, q)` and the platform origin.
-    fn structure(&self, x: &Vector<N>, q: &Vector<N>) -> Result<(Vec<Vec<Part>>, Vector3<f64>)> {
+    /// The frames of every leg at the assembled configuration `(x, q)` and the platform
+    /// origin (m).
+    fn configuration(
+        &self,
+        x: &Vector<N>,
+        q: &Vector<N>,
+    ) -> Result<([LegFrames; N], Vector3<f64>)> {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
         let model = self.robot.model();
         let frames = self.robot.leg_frames(x, q)?;
         let origin = model.space().pose(x.as_slice()).translation.vector;
         let scale = model.characteristic_length();
-        let mut legs = Vec::with_capacity(N);
-        for (i, (leg, at)) in model.legs().iter().zip(&frames).enumerate() {
+        for (i, at) in frames.iter().enumerate() {
             let residual = at.closure_error.norm();
             if residual.is_nan() || residual > ASSEMBLED * scale {
                 return Err(StiffnessError::NotAssembled { leg: i, residual });
             }
-            legs.push(self.leg_parts(i, leg, &at.coordinates, &at.joints, &at.end, &origin)?);
         }
-        Ok((legs, origin))
+        Ok((frames, origin))
     }
 
-    /// The path of leg `i` at its coordinates `qc` (joint frames `pre`, end frame `end`), to
-    /// the platform origin `origin`.
-    fn leg_parts(
-        &self,
-        i: usize,
-        leg: &ChainLeg,
-        qc: &LegCoordinates,
-        pre: &[Isometry3<f64>],
-        end: &Isometry3<f64>,
-        origin: &Vector3<f64>,
-    ) -> Result<Vec<Part>> {
+    /// The path of every leg at the assembled configuration `(x, q)` and the platform origin.
+    fn structure(&self, x: &Vector<N>, q: &Vector<N>) -> Result<(Vec<Vec<Part>>, Vector3<f64>)> {
+        let (frames, origin) = self.configuration(x, q)?;
         let tol = self.tolerance();
-        let count = leg.coordinate_count();
-        let frame_after = |k: usize| if k + 1 < count { pre[k + 1] } else { *end };
-        let mut parts = Vec::new();
-        for j in 0..leg.joint_count() {
-            let range = leg.coordinates_of_joint(j);
-            let Some(last) = range.clone().last() else {
-                continue; // a final spherical joint: no coordinate, no link
-            };
-            for k in range {
-                let frame = pre[k];
-                let at = frame.translation.vector;
-                let stiffness = leg.joint_stiffness(j);
-                let joint = |axis: Vector3<f64>, revolute: bool| {
-                    let axis = Unit::new_normalize(frame.rotation * axis);
-                    let axis = if revolute {
-                        JointAxis::revolute(axis)
-                    } else {
-                        JointAxis::prismatic(axis)
-                    };
-                    let locked = k == leg.actuated_coordinate() && stiffness.is_none();
-                    (!locked).then_some(Part::Joint {
-                        at,
-                        axis,
-                        stiffness,
-                    })
-                };
-                match leg.motion(k) {
-                    Motion::Revolute(axis) => parts.extend(joint(axis, true)),
-                    Motion::Prismatic(axis) => parts.extend(joint(axis, false)),
-                    Motion::Parallelogram { axis, bar } => {
-                        if stiffness.is_some() {
-                            return Err(StiffnessError::UnsupportedDescription {
-                                leg: i,
-                                joint: Some(j),
-                                what: "a spring on a parallelogram",
-                            });
-                        }
-                        let near_link = j.checked_sub(1).and_then(|p| {
-                            let last = leg.coordinates_of_joint(p).last()?;
-                            let frame = pre[last] * leg.motion(last).transform(qc[last]);
-                            leg.link(p).map(|l| (l, frame))
-                        });
-                        parts.push(parallelogram(
-                            (i, j),
-                            leg,
-                            &frame,
-                            (axis, bar, qc[k]),
-                            (near_link, leg.link(j)),
-                            tol,
-                        )?);
-                    }
-                }
-            }
-            // the link of joint j, up to the next joint
-            let link_frame = pre[last] * leg.motion(last).transform(qc[last]);
-            let next = frame_after(last).translation.vector;
-            let skip = small_sides(leg, j, &link_frame, pre, last, qc, tol);
-            parts.extend(series_beams(
-                (i, Some(j)),
-                leg.link(j),
-                &link_frame,
-                &next,
-                &skip,
-                "link",
-                tol,
-            )?);
-        }
-        if leg.ends_in_spherical_joint() {
-            // a final S: three free rotations about the base axes at the leg's end
-            let centre = end.translation.vector;
-            for axis in [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()] {
-                parts.push(Part::Joint {
-                    at: centre,
-                    axis: JointAxis::revolute(axis),
-                    stiffness: None,
-                });
-            }
-        }
-        let rigid_platform = self.robot.model().platform_body().filter(|b| b.rigid);
-        parts.extend(series_beams(
-            (i, None),
-            leg.platform_link().or(rigid_platform),
-            end,
-            origin,
-            &[],
-            "platform link",
-            tol,
-        )?);
-        Ok(parts)
+        let legs = self
+            .legs
+            .iter()
+            .zip(self.robot.model().legs())
+            .zip(&frames)
+            .map(|((compiled, leg), at)| compiled.parts(leg, at, tol))
+            .collect::<Result<Vec<_>>>()?;
+        Ok((legs, origin))
     }
 
     /// The virtual-joint model (2.32-2.37) of every leg at the assembled configuration
@@ -398,14 +350,16 @@ impl<const N: usize> StiffnessModel<N> for ChainStiffness<N> {
     /// (tested); a leg whose `S` is singular (springs in fewer than six directions) takes
     /// that generic path.
     fn cartesian_stiffness(&self, x: &Vector<N>, q: &Vector<N>) -> Result<Matrix6<f64>> {
-        let (legs, origin) = self.structure(x, q)?;
-        legs.iter().try_fold(Matrix6::zeros(), |k, parts| {
-            let leg = match leg_stiffness(parts, &origin)? {
+        let (frames, origin) = self.configuration(x, q)?;
+        let tol = self.tolerance();
+        let mut k = Matrix6::zeros();
+        for ((compiled, leg), at) in self.legs.iter().zip(self.robot.model().legs()).zip(&frames) {
+            k += match compiled.stiffness(leg, at, &origin, tol)? {
                 Some(leg) => leg,
-                None => vjm_leg(parts, &origin)?.cartesian_stiffness()?,
+                None => vjm_leg(&compiled.parts(leg, at, tol)?, &origin)?.cartesian_stiffness()?,
             };
-            Ok(k + leg)
-        })
+        }
+        Ok(k)
     }
 }
 
@@ -415,83 +369,14 @@ fn at(p: &Vector3<f64>) -> Isometry3<f64> {
 }
 
 /// The stiffness (2.36) at `end` of the serial path `parts` by the block inverse of (2.33)
-/// (see [`ChainStiffness`]'s `cartesian_stiffness`), or `None` when its spring compliance is
-/// singular or it has more than [`MAX_PASSIVE`] passive twists.
+/// ([`Springs::stiffness`]), or `None` when its spring compliance is singular or it has more
+/// than [`MAX_PASSIVE`] passive twists.
 fn leg_stiffness(parts: &[Part], end: &Vector3<f64>) -> Result<Option<Matrix6<f64>>> {
-    let mut s = Matrix6::zeros();
-    let mut passive = [Vector6::zeros(); MAX_PASSIVE];
-    let mut count = 0;
+    let mut springs = Springs::new();
     for part in parts {
-        let twist = match part {
-            Part::Joint {
-                at: point,
-                axis,
-                stiffness,
-            } => {
-                let screw = axis.screw(&at(point), end);
-                match stiffness {
-                    Some(k) => {
-                        s += screw * screw.transpose() / *k;
-                        None
-                    }
-                    None => Some(screw),
-                }
-            }
-            Part::Beam(beam) => {
-                let j = spring_jacobian(&beam.tip_frame(), end);
-                s += j * beam.beam()?.compliance() * j.transpose();
-                None
-            }
-            Part::Parallelogram {
-                near,
-                far,
-                motion,
-                halves,
-            } => {
-                let (slide, c) = loop_spring(halves, far, motion, |half| {
-                    match leg_stiffness(half, far)? {
-                        Some(k) => Ok(k),
-                        None => vjm_leg(half, far)?.cartesian_stiffness(),
-                    }
-                })?;
-                let j = spring_jacobian(&at(far), end);
-                s += j * c * j.transpose();
-                Some(slide.screw(&at(near), end))
-            }
-        };
-        if let Some(twist) = twist {
-            let Some(slot) = passive.get_mut(count) else {
-                return Ok(None);
-            };
-            *slot = twist;
-            count += 1;
-        }
+        springs.part(part, end)?;
     }
-    let s = 0.5 * (s + s.transpose());
-    let Some(chol) = s.cholesky() else {
-        return Ok(None);
-    };
-    let mut l_inv = Matrix6::identity();
-    chol.l().solve_lower_triangular_mut(&mut l_inv);
-    let mut basis = [Vector6::zeros(); 6];
-    let mut rank = 0;
-    let mut projector = Matrix6::zeros();
-    for screw in &passive[..count] {
-        let w0 = l_inv * screw;
-        let mut w = w0;
-        for q in &basis[..rank] {
-            w -= q * q.dot(&w);
-        }
-        let norm = w.norm();
-        if rank < 6 && norm > DEPENDENT * w0.norm() {
-            let q = w / norm;
-            projector += q * q.transpose();
-            basis[rank] = q;
-            rank += 1;
-        }
-    }
-    let k = l_inv.transpose() * (Matrix6::identity() - projector) * l_inv;
-    Ok(Some(0.5 * (k + k.transpose())))
+    Ok(springs.stiffness())
 }
 
 /// The beams of `link` (frame `frame`) in series from the frame's origin to `next`, except

@@ -238,3 +238,52 @@ fn a_leg_ending_in_a_spherical_joint_transmits_one_force() {
     assert!(relative(&k, &k_msa) < 1e-9, "{}", relative(&k, &k_msa));
     assert!(k.cholesky().is_some());
 }
+
+/// Every `*_stiffness.toml` shipped in `examples/mechanisms/` (all of them 3-dof).
+fn shipped_stiffness_descriptions() -> Vec<(String, String)> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/mechanisms");
+    let mut shipped: Vec<(String, String)> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|entry| {
+            let path = entry.unwrap().path();
+            let name = path.file_stem()?.to_str()?.to_owned();
+            name.ends_with("_stiffness")
+                .then(|| (name, std::fs::read_to_string(&path).unwrap()))
+        })
+        .collect();
+    shipped.sort();
+    shipped
+}
+
+#[test]
+fn the_compiled_stiffness_is_the_vjm_model_and_the_msa_of_every_shipped_description() {
+    // the structure compiled in `new` and evaluated in `cartesian_stiffness` against the
+    // generic VJM model (null-space form of 2.33) and the condensed MSA of the same
+    // description at the same configurations: neither shares the block inverse
+    let shipped = shipped_stiffness_descriptions();
+    assert!(shipped.len() >= 3, "{shipped:?}");
+    for (name, text) in &shipped {
+        let stiffness = chain(text);
+        let configurations =
+            pkm_stiffness::validation::sample_configurations(stiffness.robot(), 6, 0.15, 11);
+        assert!(
+            configurations.len() >= 4,
+            "{name}: {}",
+            configurations.len()
+        );
+        for (x, q) in &configurations {
+            let k = stiffness.cartesian_stiffness(x, q).unwrap();
+            let generic = stiffness
+                .vjm_model(x, q)
+                .unwrap()
+                .cartesian_stiffness()
+                .unwrap();
+            let (frame, platform) = stiffness.msa_structure(x, q).unwrap();
+            let msa = frame.condensed_stiffness(platform).unwrap();
+            for (what, other) in [("generic VJM", generic), ("MSA", msa)] {
+                let error = relative(&k, &other);
+                assert!(error < 1e-9, "{name} at {x}: {what} {error}");
+            }
+        }
+    }
+}

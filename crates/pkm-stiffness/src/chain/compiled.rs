@@ -1,0 +1,522 @@
+//! The structure of a leg compiled once ([`ChainStiffness::new`](super::ChainStiffness::new)),
+//! and its evaluation at a configuration: as the [`Part`]s of the VJM and MSA models, or
+//! straight into the leg's stiffness without allocating (see the [parent module](super)).
+//!
+//! The rules of [`CompiledLeg::new`] are the only description of a leg's structure: the
+//! [`Part`]s of [`CompiledLeg::parts`] are its evaluation, not a second copy.
+
+use nalgebra::{Isometry3, Matrix3, Matrix6, Unit, Vector3, Vector6};
+use pkm_kinematics::chain::{Leg as ChainLeg, LegFrames, Link, Motion};
+
+use super::{
+    BeamPart, DEPENDENT, MAX_PASSIVE, Part, at, leg_stiffness, loop_spring, parallelogram,
+    series_beams, small_sides, vjm_leg,
+};
+use crate::error::{Result, StiffnessError};
+use crate::six_vector::{ANGULAR, LINEAR, from_parts};
+use crate::vjm::JointAxis;
+
+/// The frame of a leg at a configuration that an element of its structure is fixed in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Carrier {
+    /// The frame of coordinate `k`'s joint before its motion ([`LegFrames::joints`]).
+    Joint(usize),
+    /// The leg's end frame ([`LegFrames::end`]).
+    End,
+}
+
+impl Carrier {
+    fn frame(self, frames: &LegFrames) -> &Isometry3<f64> {
+        match self {
+            Self::Joint(k) => &frames.joints[k],
+            Self::End => &frames.end,
+        }
+    }
+}
+
+/// A beam fixed in the frame of its carrier, with what does not depend on the configuration.
+#[derive(Clone, Copy, Debug)]
+struct CompiledBeam {
+    carrier: Carrier,
+    /// The beam in the carrier's frame (m).
+    local: BeamPart,
+    /// The rotation from the beam's axes (`x` along it, `y` its section's) to the carrier's.
+    rotation: Matrix3<f64>,
+    /// Its compliance (2.35) at its loaded end in its own axes (rad/(N m), rad/N, m/N).
+    compliance: Matrix6<f64>,
+}
+
+/// One element of a leg's path from its base to the platform origin.
+#[derive(Clone, Copy, Debug)]
+#[allow(
+    clippy::large_enum_variant,
+    reason = "a leg has a handful of elements; boxing a beam would cost an indirection per pose"
+)]
+enum Element {
+    /// The joint of coordinate `k` about (revolute) or along (prismatic) the unit `axis` of
+    /// its joint frame: passive (`stiffness: None`) or held by a spring (N m/rad, N/m).
+    Joint {
+        k: usize,
+        axis: Vector3<f64>,
+        revolute: bool,
+        stiffness: Option<f64>,
+    },
+    /// A beam of a link or of the platform link.
+    Beam(CompiledBeam),
+    /// A final spherical joint: three free rotations about the base axes at the leg's end.
+    Spherical,
+    /// The parallelogram of coordinate `k` (described joint `joint`, hinge `axis`, long side
+    /// `bar` at `q = 0`): its loop depends on its angle and is built at each configuration
+    /// ([`parallelogram_at`]).
+    Parallelogram {
+        joint: usize,
+        k: usize,
+        axis: Vector3<f64>,
+        bar: Vector3<f64>,
+    },
+}
+
+/// The structure of one leg, compiled once (see the [parent module](super)).
+#[derive(Clone, Debug)]
+pub(super) struct CompiledLeg {
+    /// Index of the leg in the mechanism (for errors).
+    index: usize,
+    elements: Vec<Element>,
+}
+
+impl CompiledLeg {
+    /// The structure of leg `index` (`leg`), the platform body `platform` (`rigid = true`
+    /// stands for a missing platform link), points within `tol` (m) coinciding.
+    ///
+    /// Whether a link has extent depends only on its fixed placement `to_next`, and the
+    /// small sides of a parallelogram sit at fixed places in the adjacent links' frames, so
+    /// both are decided here, at the zero coordinates; the parallelograms are checked there
+    /// too (their loops are rebuilt at each configuration).
+    ///
+    /// # Errors
+    /// [`StiffnessError::MissingSection`], [`StiffnessError::UnsupportedDescription`] (a spring
+    /// on a parallelogram, a half of one without beam), [`StiffnessError::Parameter`] (a
+    /// section or a material out of this crate's domains).
+    pub(super) fn new(
+        index: usize,
+        leg: &ChainLeg,
+        platform: Option<&Link>,
+        tol: f64,
+    ) -> Result<Self> {
+        let zeros = leg.coordinates_of(&[]);
+        let (pre, _) = leg.frames(&zeros);
+        let count = leg.coordinate_count();
+        let mut elements = Vec::new();
+        for j in 0..leg.joint_count() {
+            let range = leg.coordinates_of_joint(j);
+            let Some(last) = range.clone().last() else {
+                continue; // a final spherical joint: no coordinate, no link
+            };
+            let stiffness = leg.joint_stiffness(j);
+            for k in range {
+                let locked = k == leg.actuated_coordinate() && stiffness.is_none();
+                let joint = |axis: Vector3<f64>, revolute: bool| {
+                    (!locked).then_some(Element::Joint {
+                        k,
+                        axis,
+                        revolute,
+                        stiffness,
+                    })
+                };
+                match leg.motion(k) {
+                    Motion::Revolute(axis) => elements.extend(joint(axis, true)),
+                    Motion::Prismatic(axis) => elements.extend(joint(axis, false)),
+                    Motion::Parallelogram { axis, bar } => {
+                        if stiffness.is_some() {
+                            return Err(StiffnessError::UnsupportedDescription {
+                                leg: index,
+                                joint: Some(j),
+                                what: "a spring on a parallelogram",
+                            });
+                        }
+                        parallelogram_at(index, leg, (j, k, axis, bar), &zeros, &pre, tol)?;
+                        elements.push(Element::Parallelogram {
+                            joint: j,
+                            k,
+                            axis,
+                            bar,
+                        });
+                    }
+                }
+            }
+            // the link of joint j, up to the next joint: fixed in the next joint's frame
+            // (or the leg's end frame), which its placement `to_next` puts after it
+            let carrier = if last + 1 < count {
+                Carrier::Joint(last + 1)
+            } else {
+                Carrier::End
+            };
+            let link_frame = pre[last] * leg.motion(last).transform(zeros[last]);
+            let skip = small_sides(leg, j, &link_frame, &pre, last, &zeros, tol);
+            let beams = series_beams(
+                (index, Some(j)),
+                leg.link(j),
+                &leg.placement(last).inverse(),
+                &Vector3::zeros(),
+                &skip,
+                "link",
+                tol,
+            )?;
+            push_beams(&mut elements, carrier, beams)?;
+        }
+        if leg.ends_in_spherical_joint() {
+            elements.push(Element::Spherical);
+        }
+        // the platform link, from the leg's end to the platform origin (fixed in the end frame)
+        let beams = series_beams(
+            (index, None),
+            leg.platform_link().or(platform),
+            &Isometry3::identity(),
+            &leg.attachment().inverse().translation.vector,
+            &[],
+            "platform link",
+            tol,
+        )?;
+        push_beams(&mut elements, Carrier::End, beams)?;
+        Ok(Self { index, elements })
+    }
+
+    /// The path of the leg at its frames `frames` (base frame).
+    ///
+    /// # Errors
+    /// Those of a parallelogram's loop ([`parallelogram_at`]).
+    pub(super) fn parts(&self, leg: &ChainLeg, frames: &LegFrames, tol: f64) -> Result<Vec<Part>> {
+        let mut parts = Vec::with_capacity(self.elements.len() + 2);
+        for element in &self.elements {
+            match *element {
+                Element::Joint {
+                    k,
+                    axis,
+                    revolute,
+                    stiffness,
+                } => {
+                    let frame = &frames.joints[k];
+                    let axis = Unit::new_normalize(frame.rotation * axis);
+                    parts.push(Part::Joint {
+                        at: frame.translation.vector,
+                        axis: if revolute {
+                            JointAxis::revolute(axis)
+                        } else {
+                            JointAxis::prismatic(axis)
+                        },
+                        stiffness,
+                    });
+                }
+                Element::Beam(beam) => {
+                    let frame = beam.carrier.frame(frames);
+                    parts.push(Part::Beam(BeamPart {
+                        from: frame.transform_point(&beam.local.from.into()).coords,
+                        to: frame.transform_point(&beam.local.to.into()).coords,
+                        section_y: frame.rotation * beam.local.section_y,
+                        ..beam.local
+                    }));
+                }
+                Element::Spherical => {
+                    let centre = frames.end.translation.vector;
+                    for axis in [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()] {
+                        parts.push(Part::Joint {
+                            at: centre,
+                            axis: JointAxis::revolute(axis),
+                            stiffness: None,
+                        });
+                    }
+                }
+                Element::Parallelogram {
+                    joint,
+                    k,
+                    axis,
+                    bar,
+                } => parts.push(parallelogram_at(
+                    self.index,
+                    leg,
+                    (joint, k, axis, bar),
+                    &frames.coordinates,
+                    &frames.joints,
+                    tol,
+                )?),
+            }
+        }
+        Ok(parts)
+    }
+
+    /// The stiffness (2.36) of the leg at its frames `frames`, at the platform origin `end`
+    /// (base axes), by the block inverse of (2.33) ([`Springs::stiffness`]) without building
+    /// its parts (a parallelogram's loop excepted), or `None` when it takes the generic path.
+    ///
+    /// # Errors
+    /// Those of a parallelogram's loop ([`parallelogram_at`], [`loop_spring`]).
+    pub(super) fn stiffness(
+        &self,
+        leg: &ChainLeg,
+        frames: &LegFrames,
+        end: &Vector3<f64>,
+        tol: f64,
+    ) -> Result<Option<Matrix6<f64>>> {
+        let mut springs = Springs::new();
+        for element in &self.elements {
+            match *element {
+                Element::Joint {
+                    k,
+                    axis,
+                    revolute,
+                    stiffness,
+                } => {
+                    let frame = &frames.joints[k];
+                    let u = frame.rotation * axis;
+                    let screw = if revolute {
+                        from_parts(&u, &u.cross(&(end - frame.translation.vector)))
+                    } else {
+                        from_parts(&Vector3::zeros(), &u)
+                    };
+                    springs.joint(&screw, stiffness);
+                }
+                Element::Beam(beam) => {
+                    let frame = beam.carrier.frame(frames);
+                    let rotation = frame.rotation.to_rotation_matrix().into_inner() * beam.rotation;
+                    let tip = frame.transform_point(&beam.local.to.into()).coords;
+                    springs.compliance(&rotation, &(end - tip), &beam.compliance);
+                }
+                Element::Spherical => {
+                    let arm = end - frames.end.translation.vector;
+                    for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
+                        springs.joint(&from_parts(&axis, &axis.cross(&arm)), None);
+                    }
+                }
+                Element::Parallelogram {
+                    joint,
+                    k,
+                    axis,
+                    bar,
+                } => {
+                    let part = parallelogram_at(
+                        self.index,
+                        leg,
+                        (joint, k, axis, bar),
+                        &frames.coordinates,
+                        &frames.joints,
+                        tol,
+                    )?;
+                    springs.part(&part, end)?;
+                }
+            }
+        }
+        Ok(springs.stiffness())
+    }
+}
+
+/// Appends the beams `parts` (of [`series_beams`], in the frame of `carrier`) as compiled
+/// beams.
+fn push_beams(elements: &mut Vec<Element>, carrier: Carrier, parts: Vec<Part>) -> Result<()> {
+    for part in parts {
+        if let Part::Beam(local) = part {
+            elements.push(Element::Beam(CompiledBeam {
+                carrier,
+                local,
+                rotation: local.tip_rotation(),
+                compliance: local.beam()?.compliance(),
+            }));
+        }
+    }
+    Ok(())
+}
+
+/// The part of the parallelogram `(joint, k, axis, bar)` of leg `index` at its coordinates
+/// `qc` and joint frames `pre`.
+fn parallelogram_at(
+    index: usize,
+    leg: &ChainLeg,
+    (joint, k, axis, bar): (usize, usize, Vector3<f64>, Vector3<f64>),
+    qc: &pkm_kinematics::chain::LegCoordinates,
+    pre: &[Isometry3<f64>],
+    tol: f64,
+) -> Result<Part> {
+    let near_link = joint.checked_sub(1).and_then(|p| {
+        let last = leg.coordinates_of_joint(p).last()?;
+        let frame = pre[last] * leg.motion(last).transform(qc[last]);
+        leg.link(p).map(|l| (l, frame))
+    });
+    parallelogram(
+        (index, joint),
+        leg,
+        &pre[k],
+        (axis, bar, qc[k]),
+        (near_link, leg.link(joint)),
+        tol,
+    )
+}
+
+/// The springs and passive twists of a serial path at its end point, summed as they come:
+/// the compliance `S` of (2.33) and the columns of `J`, on the stack.
+pub(super) struct Springs {
+    s: Matrix6<f64>,
+    passive: [Vector6<f64>; MAX_PASSIVE],
+    count: usize,
+    /// More than [`MAX_PASSIVE`] passive twists.
+    overflow: bool,
+}
+
+impl Springs {
+    pub(super) fn new() -> Self {
+        Self {
+            s: Matrix6::zeros(),
+            passive: [Vector6::zeros(); MAX_PASSIVE],
+            count: 0,
+            overflow: false,
+        }
+    }
+
+    /// A joint of unit twist `screw` at the end point: passive, or a spring (N m/rad, N/m).
+    pub(super) fn joint(&mut self, screw: &Vector6<f64>, stiffness: Option<f64>) {
+        match stiffness {
+            Some(k) => self.s += screw * screw.transpose() / k,
+            None => match self.passive.get_mut(self.count) {
+                Some(slot) => {
+                    *slot = *screw;
+                    self.count += 1;
+                }
+                None => self.overflow = true,
+            },
+        }
+    }
+
+    /// A 6-D spring of compliance `c` in axes rotated by `r` from the base axes, at the
+    /// point `arm` (m) before the end point: `J c J^T` with `J = [[R, 0], [-[arm]x R, R]]`
+    /// ([`crate::vjm`]'s spring Jacobian), by 3x3 blocks.
+    pub(super) fn compliance(&mut self, r: &Matrix3<f64>, arm: &Vector3<f64>, c: &Matrix6<f64>) {
+        let block = |i: usize, j: usize| -> Matrix3<f64> {
+            r * c.fixed_view::<3, 3>(i, j).into_owned() * r.transpose()
+        };
+        let (aa, al, ll) = (
+            block(ANGULAR, ANGULAR),
+            block(ANGULAR, LINEAR),
+            block(LINEAR, LINEAR),
+        );
+        // with T = [[I, 0], [-A, I]], A = [arm]x (A^T = -A): J c J^T = T (R c R^T) T^T
+        let a = arm.cross_matrix();
+        let upper = aa * a + al;
+        let lower = ll - a * al + al.transpose() * a - a * aa * a;
+        let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR);
+        view += aa;
+        let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, LINEAR);
+        view += upper;
+        let mut view = self.s.fixed_view_mut::<3, 3>(LINEAR, ANGULAR);
+        view += upper.transpose();
+        let mut view = self.s.fixed_view_mut::<3, 3>(LINEAR, LINEAR);
+        view += lower;
+    }
+
+    /// A part of a path (base frame) at the end point `end`.
+    ///
+    /// # Errors
+    /// [`StiffnessError::Parameter`] for a beam out of this crate's domains, and those of a
+    /// parallelogram's loop ([`loop_spring`]).
+    pub(super) fn part(&mut self, part: &Part, end: &Vector3<f64>) -> Result<()> {
+        match part {
+            Part::Joint {
+                at: point,
+                axis,
+                stiffness,
+            } => self.joint(&axis.screw(&at(point), end), *stiffness),
+            Part::Beam(beam) => self.compliance(
+                &beam.tip_rotation(),
+                &(end - beam.to),
+                &beam.beam()?.compliance(),
+            ),
+            Part::Parallelogram {
+                near,
+                far,
+                motion,
+                halves,
+            } => {
+                // each half's stiffness at the far side (2.36), as in VjmModel (2.37)
+                let (slide, c) = loop_spring(halves, far, motion, |half| {
+                    match leg_stiffness(half, far)? {
+                        Some(k) => Ok(k),
+                        None => vjm_leg(half, far)?.cartesian_stiffness(),
+                    }
+                })?;
+                self.compliance(&Matrix3::identity(), &(end - far), &c);
+                self.joint(&slide.screw(&at(near), end), None);
+            }
+        }
+        Ok(())
+    }
+
+    /// The stiffness `K = S^-1 - S^-1 J (J^T S^-1 J)^-1 J^T S^-1`, the upper-left block of the
+    /// inverse of (2.33), by a Cholesky factor `S = L L^T` and an orthonormal basis `Q` of
+    /// `L^-1 J`: `K = L^-T (I - Q Q^T) L^-1 = M^T M - sum (M^T q)(M^T q)^T` with `M = L^-1`;
+    /// `None` when `S` is not positive definite or there were more than [`MAX_PASSIVE`]
+    /// passive twists.
+    pub(super) fn stiffness(&self) -> Option<Matrix6<f64>> {
+        if self.overflow {
+            return None;
+        }
+        let s = 0.5 * (self.s + self.s.transpose());
+        let chol = s.cholesky()?;
+        let mut m = Matrix6::identity();
+        // only the lower triangle of the factor is read
+        chol.l_dirty().solve_lower_triangular_mut(&mut m);
+        let mut k = m.transpose() * m;
+        let mut basis = [Vector6::zeros(); 6];
+        let mut rank = 0;
+        for screw in &self.passive[..self.count] {
+            let w0 = m * screw;
+            let mut w = w0;
+            for q in &basis[..rank] {
+                w -= q * q.dot(&w);
+            }
+            let norm = w.norm();
+            if rank < 6 && norm > DEPENDENT * w0.norm() {
+                let q = w / norm;
+                basis[rank] = q;
+                rank += 1;
+                let v = m.tr_mul(&q);
+                k -= v * v.transpose();
+            }
+        }
+        Some(0.5 * (k + k.transpose()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use pkm_kinematics::chain::{ChainMechanism, ChainModel};
+
+    use super::super::{ChainStiffness, leg_stiffness};
+    use crate::validation::sample_configurations;
+
+    /// The compiled leg evaluated straight into its stiffness equals the same leg evaluated
+    /// into parts (as the VJM and MSA models take it) and summed part by part, on every
+    /// shipped description with sections: the two evaluations of one compiled structure.
+    #[test]
+    fn the_compiled_stiffness_is_that_of_the_evaluated_parts() {
+        for name in ["prr3_stiffness", "rrr3_stiffness", "orthoglide_stiffness"] {
+            let path = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+                .join(format!("../../examples/mechanisms/{name}.toml"));
+            let model = ChainModel::from_toml_file(&path).unwrap();
+            let stiffness = ChainStiffness::new(ChainMechanism::<3>::new(model).unwrap()).unwrap();
+            let tol = stiffness.tolerance();
+            let configurations = sample_configurations(stiffness.robot(), 5, 0.15, 3);
+            assert!(configurations.len() >= 3, "{name}");
+            for (x, q) in &configurations {
+                let (frames, origin) = stiffness.configuration(x, q).unwrap();
+                let legs = stiffness.robot().model().legs();
+                for (i, compiled) in stiffness.legs.iter().enumerate() {
+                    let fast = compiled
+                        .stiffness(&legs[i], &frames[i], &origin, tol)
+                        .unwrap()
+                        .unwrap();
+                    let parts = compiled.parts(&legs[i], &frames[i], tol).unwrap();
+                    let summed = leg_stiffness(&parts, &origin).unwrap().unwrap();
+                    let error = (fast - summed).norm() / summed.norm();
+                    assert!(error < 1e-12, "{name}, leg {i} at {x}: {error}");
+                }
+            }
+        }
+    }
+}
