@@ -154,14 +154,20 @@ enum Part {
     /// A beam (a cantilever clamped at `from`).
     Beam(BeamPart),
     /// A parallelogram from its near side's origin to its far side's.
-    Parallelogram {
-        near: Vector3<f64>,
-        far: Vector3<f64>,
-        /// Unit direction of the far side's translation.
-        motion: Unit<Vector3<f64>>,
-        /// The two halves, from `near` to `far`.
-        halves: Box<[Vec<Part>; 2]>,
-    },
+    Parallelogram(Box<Loop>),
+}
+
+/// A parallelogram at a configuration (base frame).
+#[derive(Clone, Debug)]
+struct Loop {
+    /// Origin of the near side (m).
+    near: Vector3<f64>,
+    /// Origin of the far side (m).
+    far: Vector3<f64>,
+    /// Unit direction of the far side's translation.
+    motion: Unit<Vector3<f64>>,
+    /// The two halves, from `near` to `far`.
+    halves: [Vec<Part>; 2],
 }
 
 impl Part {
@@ -570,12 +576,12 @@ fn parallelogram(
     let motion = Unit::new_normalize(
         frame.rotation * axis.cross(&(UnitQuaternion::from_scaled_axis(axis * q) * bar)),
     );
-    Ok(Part::Parallelogram {
+    Ok(Part::Parallelogram(Box::new(Loop {
         near,
         far,
         motion,
-        halves: Box::new([h0?, h1?]),
-    })
+        halves: [h0?, h1?],
+    })))
 }
 
 /// The half of a small side: the beam of `link` (with its frame) between the side's origin
@@ -636,22 +642,16 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
                     compliance: beam.beam()?.compliance(),
                 });
             }
-            Part::Parallelogram {
-                near,
-                far,
-                motion,
-                halves,
-            } => {
+            Part::Parallelogram(pa) => {
                 // each half a VJM leg ending at the far side (2.36), as in VjmModel (2.37)
-                let (slide, compliance) = loop_spring(halves, far, motion, |half| {
-                    vjm_leg(half, far)?.cartesian_stiffness()
-                })?;
-                go(&mut elements, at(near));
+                let (slide, compliance) =
+                    pa.spring(|half| vjm_leg(half, &pa.far)?.cartesian_stiffness())?;
+                go(&mut elements, at(&pa.near));
                 elements.push(LegElement::Passive {
                     joint: slide,
                     value: 0.0,
                 });
-                go(&mut elements, at(far));
+                go(&mut elements, at(&pa.far));
                 elements.push(LegElement::Spring6 { compliance });
             }
         }
@@ -660,32 +660,32 @@ fn vjm_leg(parts: &[Part], end: &Vector3<f64>) -> Result<VjmLeg> {
     VjmLeg::new(elements)
 }
 
-/// The reduction of a parallelogram (see the module documentation): the passive translation
-/// along `motion` and the compliance `(K + beta t t^T)^-1` at the far side `far` (base axes),
-/// `K` the sum of the stiffnesses `half_stiffness` gives its two halves at `far`, `t` the unit
-/// twist of the translation, `beta = |K|`.
-fn loop_spring(
-    halves: &[Vec<Part>; 2],
-    far: &Vector3<f64>,
-    motion: &Unit<Vector3<f64>>,
-    half_stiffness: impl Fn(&[Part]) -> Result<Matrix6<f64>>,
-) -> Result<(JointAxis, Matrix6<f64>)> {
-    let k = half_stiffness(&halves[0])? + half_stiffness(&halves[1])?;
-    let slide = JointAxis::prismatic(*motion);
-    let t: Vector6<f64> = slide.screw(&at(far), far);
-    let regular = k + k.norm() * t * t.transpose();
-    let regular = 0.5 * (regular + regular.transpose());
-    let compliance = regular.cholesky().map(|c| c.inverse()).ok_or_else(|| {
-        StiffnessError::NotPositiveDefinite {
-            what: "parallelogram stiffness",
-            smallest: smallest_relative_eigenvalue(&nalgebra::DMatrix::from_column_slice(
-                6,
-                6,
-                regular.as_slice(),
-            )),
-        }
-    })?;
-    Ok((slide, compliance))
+impl Loop {
+    /// The reduction of the parallelogram (see the module documentation): the passive
+    /// translation along `motion` and the compliance `(K + beta t t^T)^-1` at the far side
+    /// (base axes), `K` the sum of the stiffnesses `half_stiffness` gives its two halves at
+    /// the far side, `t` the unit twist of the translation, `beta = |K|`.
+    fn spring(
+        &self,
+        half_stiffness: impl Fn(&[Part]) -> Result<Matrix6<f64>>,
+    ) -> Result<(JointAxis, Matrix6<f64>)> {
+        let k = half_stiffness(&self.halves[0])? + half_stiffness(&self.halves[1])?;
+        let slide = JointAxis::prismatic(self.motion);
+        let t: Vector6<f64> = slide.screw(&at(&self.far), &self.far);
+        let regular = k + k.norm() * t * t.transpose();
+        let regular = 0.5 * (regular + regular.transpose());
+        let compliance = regular.cholesky().map(|c| c.inverse()).ok_or_else(|| {
+            StiffnessError::NotPositiveDefinite {
+                what: "parallelogram stiffness",
+                smallest: smallest_relative_eigenvalue(&nalgebra::DMatrix::from_column_slice(
+                    6,
+                    6,
+                    regular.as_slice(),
+                )),
+            }
+        })?;
+        Ok((slide, compliance))
+    }
 }
 
 /// Why a path could not be assembled.
@@ -755,8 +755,8 @@ fn msa_path(
                 msa_beam(frame, forward, far, beam, tol)?;
                 far
             }
-            Part::Parallelogram { far, .. } => {
-                let far_node = (frame.free_node(*far)?, *far);
+            Part::Parallelogram(pa) => {
+                let far_node = (frame.free_node(pa.far)?, pa.far);
                 msa_loop(frame, forward, far_node, part, tol)?;
                 far_node
             }
@@ -802,8 +802,8 @@ fn msa_loop(
     part: &Part,
     tol: f64,
 ) -> std::result::Result<(), PathError> {
-    if let Part::Parallelogram { halves, .. } = part {
-        for half in halves.iter() {
+    if let Part::Parallelogram(pa) = part {
+        for half in &pa.halves {
             msa_path(frame, half, near, far, tol)?;
         }
     }

@@ -1,7 +1,9 @@
 //! The stiffness of the described 3-PRR and Orthoglide (`examples/mechanisms/*_stiffness.toml`)
 //! equals the hand-written models `Prr3Stiffness` and `OrthoglideStiffness` (issue 15, item 4),
 //! both as `cartesian_stiffness` (block inverse of 2.33) and as the generic VJM model
-//! (null-space form), and descriptions without sections are refused naming the body.
+//! (null-space form), and descriptions without sections are refused naming the body; on every
+//! shipped `*_stiffness.toml`, `cartesian_stiffness` (the structure compiled once) equals the
+//! generic VJM model and the MSA of the same description.
 
 use std::path::PathBuf;
 
@@ -271,19 +273,16 @@ fn the_compiled_stiffness_is_the_vjm_model_and_the_msa_of_every_shipped_descript
             "{name}: {}",
             configurations.len()
         );
-        for (x, q) in &configurations {
-            let k = stiffness.cartesian_stiffness(x, q).unwrap();
-            let generic = stiffness
-                .vjm_model(x, q)
-                .unwrap()
-                .cartesian_stiffness()
-                .unwrap();
+        for (index, (x, q)) in configurations.iter().enumerate() {
             let (frame, platform) = stiffness.msa_structure(x, q).unwrap();
             let msa = frame.condensed_stiffness(platform).unwrap();
-            for (what, other) in [("generic VJM", generic), ("MSA", msa)] {
-                let error = relative(&k, &other);
-                assert!(error < 1e-9, "{name} at {x}: {what} {error}");
-            }
+            // `mode` in the message is the configuration's index here
+            #[allow(
+                clippy::cast_possible_truncation,
+                reason = "a handful of configurations"
+            )]
+            assert_chain_is(&stiffness, x, q, &msa, index as u32)
+                .unwrap_or_else(|e| panic!("{name} at {x}, against the MSA: {e}"));
         }
     }
 }

@@ -6,11 +6,11 @@
 //! [`Part`]s of [`CompiledLeg::parts`] are its evaluation, not a second copy.
 
 use nalgebra::{Isometry3, Matrix3, Matrix6, Unit, Vector3, Vector6};
-use pkm_kinematics::chain::{Leg as ChainLeg, LegFrames, Link, Motion};
+use pkm_kinematics::chain::{Leg as ChainLeg, LegCoordinates, LegFrames, Link, Motion};
 
 use super::{
-    BeamPart, DEPENDENT, MAX_PASSIVE, Part, at, leg_stiffness, loop_spring, parallelogram,
-    series_beams, small_sides, vjm_leg,
+    BeamPart, DEPENDENT, MAX_PASSIVE, Part, at, leg_stiffness, parallelogram, series_beams,
+    small_sides, vjm_leg,
 };
 use crate::error::{Result, StiffnessError};
 use crate::six_vector::{ANGULAR, LINEAR, from_parts};
@@ -34,6 +34,47 @@ impl Carrier {
     }
 }
 
+/// A joint coordinate held by a spring or passive (a rigid actuator is left out).
+#[derive(Clone, Copy, Debug)]
+struct CompiledJoint {
+    /// The coordinate.
+    k: usize,
+    /// Its unit axis in its joint frame.
+    axis: Vector3<f64>,
+    /// Revolute (else prismatic).
+    revolute: bool,
+    /// Its spring (N m/rad, N/m), `None` when passive.
+    stiffness: Option<f64>,
+}
+
+impl CompiledJoint {
+    /// The joint at the frames `frames` (base frame).
+    fn part(&self, frames: &LegFrames) -> Part {
+        let frame = &frames.joints[self.k];
+        let axis = Unit::new_normalize(frame.rotation * self.axis);
+        Part::Joint {
+            at: frame.translation.vector,
+            axis: if self.revolute {
+                JointAxis::revolute(axis)
+            } else {
+                JointAxis::prismatic(axis)
+            },
+            stiffness: self.stiffness,
+        }
+    }
+
+    /// Its unit twist at the point `end` (base axes) at the frames `frames`.
+    fn screw(&self, frames: &LegFrames, end: &Vector3<f64>) -> Vector6<f64> {
+        let frame = &frames.joints[self.k];
+        let u = frame.rotation * self.axis;
+        if self.revolute {
+            from_parts(&u, &u.cross(&(end - frame.translation.vector)))
+        } else {
+            from_parts(&Vector3::zeros(), &u)
+        }
+    }
+}
+
 /// A beam fixed in the frame of its carrier, with what does not depend on the configuration.
 #[derive(Clone, Copy, Debug)]
 struct CompiledBeam {
@@ -46,6 +87,69 @@ struct CompiledBeam {
     compliance: Matrix6<f64>,
 }
 
+impl CompiledBeam {
+    /// The beam at the frames `frames` (base frame).
+    fn part(&self, frames: &LegFrames) -> BeamPart {
+        let frame = self.carrier.frame(frames);
+        BeamPart {
+            from: frame.transform_point(&self.local.from.into()).coords,
+            to: frame.transform_point(&self.local.to.into()).coords,
+            section_y: frame.rotation * self.local.section_y,
+            ..self.local
+        }
+    }
+
+    /// Adds its compliance at the point `end` (base axes) at the frames `frames`.
+    fn add_to(&self, springs: &mut Springs, frames: &LegFrames, end: &Vector3<f64>) {
+        let frame = self.carrier.frame(frames);
+        let rotation = frame.rotation.to_rotation_matrix().into_inner() * self.rotation;
+        let tip = frame.transform_point(&self.local.to.into()).coords;
+        springs.compliance(&rotation, &(end - tip), &self.compliance);
+    }
+}
+
+/// A parallelogram: its loop depends on its angle and is built at each configuration.
+#[derive(Clone, Copy, Debug)]
+struct CompiledLoop {
+    /// The described joint.
+    joint: usize,
+    /// Its coordinate.
+    k: usize,
+    /// Unit hinge axis in its joint frame.
+    axis: Vector3<f64>,
+    /// Long side at `q = 0` in its joint frame (m).
+    bar: Vector3<f64>,
+}
+
+impl CompiledLoop {
+    /// The parallelogram of leg `index` (`leg`) at its coordinates `qc` and joint frames `pre`.
+    ///
+    /// # Errors
+    /// Those of [`parallelogram`].
+    fn part(
+        &self,
+        index: usize,
+        leg: &ChainLeg,
+        qc: &LegCoordinates,
+        pre: &[Isometry3<f64>],
+        tol: f64,
+    ) -> Result<Part> {
+        let near_link = self.joint.checked_sub(1).and_then(|p| {
+            let last = leg.coordinates_of_joint(p).last()?;
+            let frame = pre[last] * leg.motion(last).transform(qc[last]);
+            leg.link(p).map(|l| (l, frame))
+        });
+        parallelogram(
+            (index, self.joint),
+            leg,
+            &pre[self.k],
+            (self.axis, self.bar, qc[self.k]),
+            (near_link, leg.link(self.joint)),
+            tol,
+        )
+    }
+}
+
 /// One element of a leg's path from its base to the platform origin.
 #[derive(Clone, Copy, Debug)]
 #[allow(
@@ -53,27 +157,14 @@ struct CompiledBeam {
     reason = "a leg has a handful of elements; boxing a beam would cost an indirection per pose"
 )]
 enum Element {
-    /// The joint of coordinate `k` about (revolute) or along (prismatic) the unit `axis` of
-    /// its joint frame: passive (`stiffness: None`) or held by a spring (N m/rad, N/m).
-    Joint {
-        k: usize,
-        axis: Vector3<f64>,
-        revolute: bool,
-        stiffness: Option<f64>,
-    },
+    /// A joint coordinate.
+    Joint(CompiledJoint),
     /// A beam of a link or of the platform link.
     Beam(CompiledBeam),
     /// A final spherical joint: three free rotations about the base axes at the leg's end.
     Spherical,
-    /// The parallelogram of coordinate `k` (described joint `joint`, hinge `axis`, long side
-    /// `bar` at `q = 0`): its loop depends on its angle and is built at each configuration
-    /// ([`parallelogram_at`]).
-    Parallelogram {
-        joint: usize,
-        k: usize,
-        axis: Vector3<f64>,
-        bar: Vector3<f64>,
-    },
+    /// A parallelogram.
+    Parallelogram(CompiledLoop),
 }
 
 /// The structure of one leg, compiled once (see the [parent module](super)).
@@ -116,12 +207,12 @@ impl CompiledLeg {
             for k in range {
                 let locked = k == leg.actuated_coordinate() && stiffness.is_none();
                 let joint = |axis: Vector3<f64>, revolute: bool| {
-                    (!locked).then_some(Element::Joint {
+                    (!locked).then_some(Element::Joint(CompiledJoint {
                         k,
                         axis,
                         revolute,
                         stiffness,
-                    })
+                    }))
                 };
                 match leg.motion(k) {
                     Motion::Revolute(axis) => elements.extend(joint(axis, true)),
@@ -134,13 +225,15 @@ impl CompiledLeg {
                                 what: "a spring on a parallelogram",
                             });
                         }
-                        parallelogram_at(index, leg, (j, k, axis, bar), &zeros, &pre, tol)?;
-                        elements.push(Element::Parallelogram {
+                        let pa = CompiledLoop {
                             joint: j,
                             k,
                             axis,
                             bar,
-                        });
+                        };
+                        // its bars and its halves checked once, here
+                        pa.part(index, leg, &zeros, &pre, tol)?;
+                        elements.push(Element::Parallelogram(pa));
                     }
                 }
             }
@@ -184,38 +277,13 @@ impl CompiledLeg {
     /// The path of the leg at its frames `frames` (base frame).
     ///
     /// # Errors
-    /// Those of a parallelogram's loop ([`parallelogram_at`]).
+    /// Those of a parallelogram's loop ([`parallelogram`]).
     pub(super) fn parts(&self, leg: &ChainLeg, frames: &LegFrames, tol: f64) -> Result<Vec<Part>> {
         let mut parts = Vec::with_capacity(self.elements.len() + 2);
         for element in &self.elements {
-            match *element {
-                Element::Joint {
-                    k,
-                    axis,
-                    revolute,
-                    stiffness,
-                } => {
-                    let frame = &frames.joints[k];
-                    let axis = Unit::new_normalize(frame.rotation * axis);
-                    parts.push(Part::Joint {
-                        at: frame.translation.vector,
-                        axis: if revolute {
-                            JointAxis::revolute(axis)
-                        } else {
-                            JointAxis::prismatic(axis)
-                        },
-                        stiffness,
-                    });
-                }
-                Element::Beam(beam) => {
-                    let frame = beam.carrier.frame(frames);
-                    parts.push(Part::Beam(BeamPart {
-                        from: frame.transform_point(&beam.local.from.into()).coords,
-                        to: frame.transform_point(&beam.local.to.into()).coords,
-                        section_y: frame.rotation * beam.local.section_y,
-                        ..beam.local
-                    }));
-                }
+            match element {
+                Element::Joint(joint) => parts.push(joint.part(frames)),
+                Element::Beam(beam) => parts.push(Part::Beam(beam.part(frames))),
                 Element::Spherical => {
                     let centre = frames.end.translation.vector;
                     for axis in [Vector3::x_axis(), Vector3::y_axis(), Vector3::z_axis()] {
@@ -226,15 +294,9 @@ impl CompiledLeg {
                         });
                     }
                 }
-                Element::Parallelogram {
-                    joint,
-                    k,
-                    axis,
-                    bar,
-                } => parts.push(parallelogram_at(
+                Element::Parallelogram(pa) => parts.push(pa.part(
                     self.index,
                     leg,
-                    (joint, k, axis, bar),
                     &frames.coordinates,
                     &frames.joints,
                     tol,
@@ -249,7 +311,7 @@ impl CompiledLeg {
     /// its parts (a parallelogram's loop excepted), or `None` when it takes the generic path.
     ///
     /// # Errors
-    /// Those of a parallelogram's loop ([`parallelogram_at`], [`loop_spring`]).
+    /// Those of a parallelogram's loop ([`parallelogram`], [`Loop::spring`](super::Loop::spring)).
     pub(super) fn stiffness(
         &self,
         leg: &ChainLeg,
@@ -259,48 +321,18 @@ impl CompiledLeg {
     ) -> Result<Option<Matrix6<f64>>> {
         let mut springs = Springs::new();
         for element in &self.elements {
-            match *element {
-                Element::Joint {
-                    k,
-                    axis,
-                    revolute,
-                    stiffness,
-                } => {
-                    let frame = &frames.joints[k];
-                    let u = frame.rotation * axis;
-                    let screw = if revolute {
-                        from_parts(&u, &u.cross(&(end - frame.translation.vector)))
-                    } else {
-                        from_parts(&Vector3::zeros(), &u)
-                    };
-                    springs.joint(&screw, stiffness);
-                }
-                Element::Beam(beam) => {
-                    let frame = beam.carrier.frame(frames);
-                    let rotation = frame.rotation.to_rotation_matrix().into_inner() * beam.rotation;
-                    let tip = frame.transform_point(&beam.local.to.into()).coords;
-                    springs.compliance(&rotation, &(end - tip), &beam.compliance);
-                }
+            match element {
+                Element::Joint(joint) => springs.joint(&joint.screw(frames, end), joint.stiffness),
+                Element::Beam(beam) => beam.add_to(&mut springs, frames, end),
                 Element::Spherical => {
                     let arm = end - frames.end.translation.vector;
                     for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
                         springs.joint(&from_parts(&axis, &axis.cross(&arm)), None);
                     }
                 }
-                Element::Parallelogram {
-                    joint,
-                    k,
-                    axis,
-                    bar,
-                } => {
-                    let part = parallelogram_at(
-                        self.index,
-                        leg,
-                        (joint, k, axis, bar),
-                        &frames.coordinates,
-                        &frames.joints,
-                        tol,
-                    )?;
+                Element::Parallelogram(pa) => {
+                    let part =
+                        pa.part(self.index, leg, &frames.coordinates, &frames.joints, tol)?;
                     springs.part(&part, end)?;
                 }
             }
@@ -323,31 +355,6 @@ fn push_beams(elements: &mut Vec<Element>, carrier: Carrier, parts: Vec<Part>) -
         }
     }
     Ok(())
-}
-
-/// The part of the parallelogram `(joint, k, axis, bar)` of leg `index` at its coordinates
-/// `qc` and joint frames `pre`.
-fn parallelogram_at(
-    index: usize,
-    leg: &ChainLeg,
-    (joint, k, axis, bar): (usize, usize, Vector3<f64>, Vector3<f64>),
-    qc: &pkm_kinematics::chain::LegCoordinates,
-    pre: &[Isometry3<f64>],
-    tol: f64,
-) -> Result<Part> {
-    let near_link = joint.checked_sub(1).and_then(|p| {
-        let last = leg.coordinates_of_joint(p).last()?;
-        let frame = pre[last] * leg.motion(last).transform(qc[last]);
-        leg.link(p).map(|l| (l, frame))
-    });
-    parallelogram(
-        (index, joint),
-        leg,
-        &pre[k],
-        (axis, bar, qc[k]),
-        (near_link, leg.link(joint)),
-        tol,
-    )
 }
 
 /// The springs and passive twists of a serial path at its end point, summed as they come:
@@ -414,7 +421,7 @@ impl Springs {
     ///
     /// # Errors
     /// [`StiffnessError::Parameter`] for a beam out of this crate's domains, and those of a
-    /// parallelogram's loop ([`loop_spring`]).
+    /// parallelogram's loop ([`Loop::spring`](super::Loop::spring)).
     pub(super) fn part(&mut self, part: &Part, end: &Vector3<f64>) -> Result<()> {
         match part {
             Part::Joint {
@@ -427,21 +434,14 @@ impl Springs {
                 &(end - beam.to),
                 &beam.beam()?.compliance(),
             ),
-            Part::Parallelogram {
-                near,
-                far,
-                motion,
-                halves,
-            } => {
+            Part::Parallelogram(pa) => {
                 // each half's stiffness at the far side (2.36), as in VjmModel (2.37)
-                let (slide, c) = loop_spring(halves, far, motion, |half| {
-                    match leg_stiffness(half, far)? {
-                        Some(k) => Ok(k),
-                        None => vjm_leg(half, far)?.cartesian_stiffness(),
-                    }
+                let (slide, c) = pa.spring(|half| match leg_stiffness(half, &pa.far)? {
+                    Some(k) => Ok(k),
+                    None => vjm_leg(half, &pa.far)?.cartesian_stiffness(),
                 })?;
-                self.compliance(&Matrix3::identity(), &(end - far), &c);
-                self.joint(&slide.screw(&at(near), end), None);
+                self.compliance(&Matrix3::identity(), &(end - pa.far), &c);
+                self.joint(&slide.screw(&at(&pa.near), end), None);
             }
         }
         Ok(())
