@@ -393,7 +393,7 @@ impl Springs {
 
     /// A 6-D spring of compliance `c` in axes rotated by `r` from the base axes, at the
     /// point `arm` (m) before the end point: `J c J^T` with `J = [[R, 0], [-[arm]x R, R]]`
-    /// ([`crate::vjm`]'s spring Jacobian), by 3x3 blocks.
+    /// ([`crate::vjm`]'s spring Jacobian), by 3x3 blocks; `c` symmetric.
     pub(super) fn compliance(&mut self, r: &Matrix3<f64>, arm: &Vector3<f64>, c: &Matrix6<f64>) {
         let block = |i: usize, j: usize| -> Matrix3<f64> {
             r * c.fixed_view::<3, 3>(i, j).into_owned() * r.transpose()
@@ -403,10 +403,12 @@ impl Springs {
             block(ANGULAR, LINEAR),
             block(LINEAR, LINEAR),
         );
-        // with T = [[I, 0], [-A, I]], A = [arm]x (A^T = -A): J c J^T = T (R c R^T) T^T
+        // with T = [[I, 0], [-A, I]], A = [arm]x (A^T = -A): J c J^T = T (R c R^T) T^T, of
+        // blocks aa, al - (A aa)^T and ll - A al - (A al)^T - A aa A (aa and ll symmetric)
         let a = arm.cross_matrix();
-        let upper = aa * a + al;
-        let lower = ll - a * al + al.transpose() * a - a * aa * a;
+        let (a_aa, a_al) = (a * aa, a * al);
+        let upper = al - a_aa.transpose();
+        let lower = ll - a_al - a_al.transpose() - a_aa * a;
         let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR);
         view += aa;
         let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, LINEAR);
@@ -451,21 +453,24 @@ impl Springs {
     /// inverse of (2.33), by a Cholesky factor `S = L L^T` and an orthonormal basis `Q` of
     /// `L^-1 J`: `K = L^-T (I - Q Q^T) L^-1 = M^T M - sum (M^T q)(M^T q)^T` with `M = L^-1`;
     /// `None` when `S` is not positive definite or there were more than [`MAX_PASSIVE`]
-    /// passive twists.
+    /// passive twists. Written out for the 6x6 triangular factors (nalgebra's generic
+    /// decomposition and solves cost several times more at this size).
     pub(super) fn stiffness(&self) -> Option<Matrix6<f64>> {
         if self.overflow {
             return None;
         }
-        let s = 0.5 * (self.s + self.s.transpose());
-        let chol = s.cholesky()?;
-        let mut m = Matrix6::identity();
-        // only the lower triangle of the factor is read
-        chol.l_dirty().solve_lower_triangular_mut(&mut m);
-        let mut k = m.transpose() * m;
+        let m = inverse_cholesky_factor(&self.s)?;
+        // the lower triangle of M^T M
+        let mut k = [[0.0; 6]; 6];
+        for a in 0..6 {
+            for b in 0..=a {
+                k[a][b] = (a..6).map(|p| m[p][a] * m[p][b]).sum();
+            }
+        }
         let mut basis = [Vector6::zeros(); 6];
         let mut rank = 0;
         for screw in &self.passive[..self.count] {
-            let w0 = m * screw;
+            let w0 = Vector6::<f64>::from_fn(|i, _| (0..=i).map(|p| m[i][p] * screw[p]).sum());
             let mut w = w0;
             for q in &basis[..rank] {
                 w -= q * q.dot(&w);
@@ -475,12 +480,52 @@ impl Springs {
                 let q = w / norm;
                 basis[rank] = q;
                 rank += 1;
-                let v = m.tr_mul(&q);
-                k -= v * v.transpose();
+                // v = M^T q
+                let v: [f64; 6] = std::array::from_fn(|a| (a..6).map(|p| m[p][a] * q[p]).sum());
+                for a in 0..6 {
+                    for b in 0..=a {
+                        k[a][b] -= v[a] * v[b];
+                    }
+                }
             }
         }
-        Some(0.5 * (k + k.transpose()))
+        Some(Matrix6::from_fn(
+            |a, b| if b <= a { k[a][b] } else { k[b][a] },
+        ))
     }
+}
+
+/// `M = L^-1` (rows, lower triangular) for the Cholesky factor `L` of the symmetric part of
+/// `s`, or `None` when it is not positive definite (a pivot not positive). One division per
+/// row: the factor's diagonal is kept inverted.
+fn inverse_cholesky_factor(s: &Matrix6<f64>) -> Option<[[f64; 6]; 6]> {
+    // the lower triangle of the symmetric part, row by row
+    let s: [[f64; 6]; 6] =
+        std::array::from_fn(|i| std::array::from_fn(|j| 0.5 * (s[(i, j)] + s[(j, i)])));
+    let mut l = [[0.0; 6]; 6];
+    let mut inverse_diagonal = [0.0; 6];
+    for j in 0..6 {
+        let pivot = s[j][j] - (0..j).map(|p| l[j][p] * l[j][p]).sum::<f64>();
+        // a NaN pivot is refused as well
+        if pivot.is_nan() || pivot <= 0.0 {
+            return None;
+        }
+        let d = pivot.sqrt();
+        let inverse = 1.0 / d;
+        l[j][j] = d;
+        inverse_diagonal[j] = inverse;
+        for i in j + 1..6 {
+            l[i][j] = (s[i][j] - (0..j).map(|p| l[i][p] * l[j][p]).sum::<f64>()) * inverse;
+        }
+    }
+    let mut m = [[0.0; 6]; 6];
+    for j in 0..6 {
+        m[j][j] = inverse_diagonal[j];
+        for i in j + 1..6 {
+            m[i][j] = -(j..i).map(|p| l[i][p] * m[p][j]).sum::<f64>() * inverse_diagonal[i];
+        }
+    }
+    Some(m)
 }
 
 #[cfg(test)]
