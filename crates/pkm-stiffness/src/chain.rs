@@ -348,13 +348,15 @@ impl<const N: usize> ChainStiffness<N> {
 
 impl<const N: usize> StiffnessModel<N> for ChainStiffness<N> {
     /// The VJM stiffness (2.37) of the structure of [`ChainStiffness::vjm_model`], base axes,
-    /// at the platform origin, computed without building the model: per leg, with `S` the
-    /// compliance of its springs at the platform origin (2.33) and `J` its passive twists,
-    /// `K_i = S^-1 - S^-1 J (J^T S^-1 J)^-1 J^T S^-1`, the upper-left block of the inverse of
-    /// (2.33), by a Cholesky factor `S = L L^T` and an orthonormal basis `Q` of `L^-1 J`:
-    /// `K_i = L^-T (I - Q Q^T) L^-1`. Equal to the null-space form of [`crate::vjm`]
-    /// (tested); a leg whose `S` is singular (springs in fewer than six directions) takes
-    /// that generic path.
+    /// at the platform origin, computed from the structure compiled by [`ChainStiffness::new`]
+    /// without building the model, nor allocating but for a parallelogram's loop (see
+    /// [the module documentation](self#compiled-once-evaluated-at-each-configuration)): per
+    /// leg, with `S` the compliance of its springs at the platform origin (2.33) and `J` its
+    /// passive twists, `K_i = S^-1 - S^-1 J (J^T S^-1 J)^-1 J^T S^-1`, the upper-left block
+    /// of the inverse of (2.33), by a Cholesky factor `S = L L^T` and an orthonormal basis
+    /// `Q` of `L^-1 J`: `K_i = L^-T (I - Q Q^T) L^-1`. Equal to the null-space form of
+    /// [`crate::vjm`] (tested); a leg whose `S` is singular (springs in fewer than six
+    /// directions) takes that generic path.
     fn cartesian_stiffness(&self, x: &Vector<N>, q: &Vector<N>) -> Result<Matrix6<f64>> {
         let (frames, origin) = self.configuration(x, q)?;
         let tol = self.tolerance();

@@ -286,3 +286,11 @@ fn the_compiled_stiffness_is_the_vjm_model_and_the_msa_of_every_shipped_descript
         }
     }
 }
+
+#[test]
+fn the_chain_stiffness_is_send_and_sync() {
+    // it holds the compiled legs beside the mechanism: a design sweep shares one model
+    fn check<T: Send + Sync>() {}
+    check::<ChainStiffness<3>>();
+    check::<ChainStiffness<6>>();
+}
