@@ -48,9 +48,9 @@
 //!   actuators left out;
 //! * each beam's ends and `section_y` in the frame it is fixed in (the next joint's frame for
 //!   a link's beams, which the link's fixed `to_next` places after them, the leg's end frame
-//!   for the platform link's), the rotation from its own axes to that frame and its
-//!   compliance (2.35) in its own axes (the section and the material checked and converted
-//!   once);
+//!   for the platform link's), the section and the material checked and converted once;
+//! * the beams' compliances (2.35), summed once per frame that carries beams, at the frame's
+//!   origin in its axes;
 //! * which links have extent (a link's extent is its fixed `to_next`, the platform link's
 //!   the leg's fixed attachment), hence which need a section, and which beams are the small
 //!   sides of a parallelogram;
@@ -58,15 +58,16 @@
 //!
 //! At a configuration, [`ChainMechanism::leg_frames`] gives the legs' joint frames and end
 //! frames; [`StiffnessModel::cartesian_stiffness`] then evaluates each compiled leg without
-//! allocating: a joint's twist at the platform origin from its frame, a beam's compliance
-//! there from its frame's rotation (a 3x3 product with the beam's fixed rotation) and its
-//! tip, summed by 3x3 blocks into the compliance `S` of the leg's springs, the passive twists
-//! on the stack, and the block inverse of (2.33). A **parallelogram's loop** depends on its
-//! angle: it is rebuilt at each configuration from the compiled leg (the only allocating
-//! step, for the legs that have one) and reduced as above; the leg's serial parts use the
-//! compiled elements. [`ChainStiffness::vjm_model`] and [`ChainStiffness::msa_structure`]
-//! evaluate the same compiled legs into explicit paths (joints, beams and loops in base
-//! axes), so the structure's rules are written once.
+//! allocating: a joint's twist at the platform origin from its frame, each frame's beam
+//! compliance turned by the frame's rotation and carried from its origin to the platform
+//! origin (by 3x3 blocks), summed into the compliance `S` of the leg's springs, the passive
+//! twists on the stack, and the block inverse of (2.33) (a 6x6 Cholesky factor inverted by
+//! hand). A **parallelogram's loop** depends on its angle: it is rebuilt at each
+//! configuration from the compiled leg (the only allocating step, for the legs that have
+//! one) and reduced as above; the leg's serial parts use the compiled elements.
+//! [`ChainStiffness::vjm_model`] and [`ChainStiffness::msa_structure`] evaluate the same
+//! compiled legs into explicit paths (joints, beams and loops in base axes), so the
+//! structure's rules are written once.
 //!
 //! The MSA ([`ChainStiffness::msa_structure`]) assembles the same joints, beams and rigid
 //! offsets as a [`FrameStructure`] with the parallelograms as loops, condensed on the platform

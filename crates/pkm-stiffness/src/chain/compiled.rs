@@ -75,16 +75,13 @@ impl CompiledJoint {
     }
 }
 
-/// A beam fixed in the frame of its carrier, with what does not depend on the configuration.
+/// A beam fixed in the frame of its carrier (for the explicit paths; the stiffness takes its
+/// compliance from the carrier's [`CarriedCompliance`]).
 #[derive(Clone, Copy, Debug)]
 struct CompiledBeam {
     carrier: Carrier,
     /// The beam in the carrier's frame (m).
     local: BeamPart,
-    /// The rotation from the beam's axes (`x` along it, `y` its section's) to the carrier's.
-    rotation: Matrix3<f64>,
-    /// Its compliance (2.35) at its loaded end in its own axes (rad/(N m), rad/N, m/N).
-    compliance: Matrix6<f64>,
 }
 
 impl CompiledBeam {
@@ -98,14 +95,14 @@ impl CompiledBeam {
             ..self.local
         }
     }
+}
 
-    /// Adds its compliance at the point `end` (base axes) at the frames `frames`.
-    fn add_to(&self, springs: &mut Springs, frames: &LegFrames, end: &Vector3<f64>) {
-        let frame = self.carrier.frame(frames);
-        let rotation = frame.rotation.to_rotation_matrix().into_inner() * self.rotation;
-        let tip = frame.transform_point(&self.local.to.into()).coords;
-        springs.compliance(&rotation, &(end - tip), &self.compliance);
-    }
+/// The compliance of the beams fixed in one frame of a leg, summed once: at the frame's
+/// origin, in its axes (rad/(N m), rad/N, m/N).
+#[derive(Clone, Copy, Debug)]
+struct CarriedCompliance {
+    carrier: Carrier,
+    compliance: Matrix6<f64>,
 }
 
 /// A parallelogram: its loop depends on its angle and is built at each configuration.
@@ -173,6 +170,8 @@ pub(super) struct CompiledLeg {
     /// Index of the leg in the mechanism (for errors).
     index: usize,
     elements: Vec<Element>,
+    /// The beams' compliance, one per frame that carries beams.
+    carried: Vec<CarriedCompliance>,
 }
 
 impl CompiledLeg {
@@ -198,6 +197,7 @@ impl CompiledLeg {
         let (pre, _) = leg.frames(&zeros);
         let count = leg.coordinate_count();
         let mut elements = Vec::new();
+        let mut carried = Vec::new();
         for j in 0..leg.joint_count() {
             let range = leg.coordinates_of_joint(j);
             let Some(last) = range.clone().last() else {
@@ -255,7 +255,7 @@ impl CompiledLeg {
                 "link",
                 tol,
             )?;
-            push_beams(&mut elements, carrier, beams)?;
+            push_beams((&mut elements, &mut carried), carrier, beams)?;
         }
         if leg.ends_in_spherical_joint() {
             elements.push(Element::Spherical);
@@ -270,8 +270,12 @@ impl CompiledLeg {
             "platform link",
             tol,
         )?;
-        push_beams(&mut elements, Carrier::End, beams)?;
-        Ok(Self { index, elements })
+        push_beams((&mut elements, &mut carried), Carrier::End, beams)?;
+        Ok(Self {
+            index,
+            elements,
+            carried,
+        })
     }
 
     /// The path of the leg at its frames `frames` (base frame).
@@ -323,7 +327,8 @@ impl CompiledLeg {
         for element in &self.elements {
             match element {
                 Element::Joint(joint) => springs.joint(&joint.screw(frames, end), joint.stiffness),
-                Element::Beam(beam) => beam.add_to(&mut springs, frames, end),
+                // in `carried`
+                Element::Beam(_) => {}
                 Element::Spherical => {
                     let arm = end - frames.end.translation.vector;
                     for axis in [Vector3::x(), Vector3::y(), Vector3::z()] {
@@ -337,24 +342,76 @@ impl CompiledLeg {
                 }
             }
         }
+        for carried in &self.carried {
+            let frame = carried.carrier.frame(frames);
+            springs.compliance(
+                &frame.rotation.to_rotation_matrix().into_inner(),
+                &(end - frame.translation.vector),
+                &carried.compliance,
+            );
+        }
         Ok(springs.stiffness())
     }
 }
 
-/// Appends the beams `parts` (of [`series_beams`], in the frame of `carrier`) as compiled
-/// beams.
-fn push_beams(elements: &mut Vec<Element>, carrier: Carrier, parts: Vec<Part>) -> Result<()> {
+/// Appends the beams `parts` (of [`series_beams`], in the frame of `carrier`) to the elements
+/// and their compliances at the carrier's origin to its sum in `carried`.
+///
+/// # Errors
+/// [`StiffnessError::Parameter`] for a beam out of this crate's domains.
+fn push_beams(
+    (elements, carried): (&mut Vec<Element>, &mut Vec<CarriedCompliance>),
+    carrier: Carrier,
+    parts: Vec<Part>,
+) -> Result<()> {
     for part in parts {
-        if let Part::Beam(local) = part {
-            elements.push(Element::Beam(CompiledBeam {
+        let Part::Beam(local) = part else {
+            continue; // series_beams gives beams only
+        };
+        // the cantilever's compliance (2.35) at its tip in its axes, carried to the origin
+        let compliance = transported(
+            &local.tip_rotation(),
+            &(-local.to),
+            &local.beam()?.compliance(),
+        );
+        match carried.iter_mut().find(|c| c.carrier == carrier) {
+            Some(sum) => sum.compliance += compliance,
+            None => carried.push(CarriedCompliance {
                 carrier,
-                local,
-                rotation: local.tip_rotation(),
-                compliance: local.beam()?.compliance(),
-            }));
+                compliance,
+            }),
         }
+        elements.push(Element::Beam(CompiledBeam { carrier, local }));
     }
     Ok(())
+}
+
+/// The compliance `c` (symmetric) of a 6-D spring in axes rotated by `r`, at the point `arm`
+/// (m) before the point it is taken to: `J c J^T` with `J = [[R, 0], [-[arm]x R, R]]`
+/// ([`crate::vjm`]'s spring Jacobian), by 3x3 blocks.
+fn transported(r: &Matrix3<f64>, arm: &Vector3<f64>, c: &Matrix6<f64>) -> Matrix6<f64> {
+    let block = |i: usize, j: usize| -> Matrix3<f64> {
+        r * c.fixed_view::<3, 3>(i, j).into_owned() * r.transpose()
+    };
+    let (aa, al, ll) = (
+        block(ANGULAR, ANGULAR),
+        block(ANGULAR, LINEAR),
+        block(LINEAR, LINEAR),
+    );
+    // with T = [[I, 0], [-A, I]], A = [arm]x (A^T = -A): J c J^T = T (R c R^T) T^T, of
+    // blocks aa, al - (A aa)^T and ll - A al - (A al)^T - A aa A (aa and ll symmetric)
+    let a = arm.cross_matrix();
+    let (a_aa, a_al) = (a * aa, a * al);
+    let upper = al - a_aa.transpose();
+    let lower = ll - a_al - a_al.transpose() - a_aa * a;
+    let mut out = Matrix6::zeros();
+    out.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR).copy_from(&aa);
+    out.fixed_view_mut::<3, 3>(ANGULAR, LINEAR)
+        .copy_from(&upper);
+    out.fixed_view_mut::<3, 3>(LINEAR, ANGULAR)
+        .copy_from(&upper.transpose());
+    out.fixed_view_mut::<3, 3>(LINEAR, LINEAR).copy_from(&lower);
+    out
 }
 
 /// The springs and passive twists of a serial path at its end point, summed as they come:
@@ -391,32 +448,10 @@ impl Springs {
         }
     }
 
-    /// A 6-D spring of compliance `c` in axes rotated by `r` from the base axes, at the
-    /// point `arm` (m) before the end point: `J c J^T` with `J = [[R, 0], [-[arm]x R, R]]`
-    /// ([`crate::vjm`]'s spring Jacobian), by 3x3 blocks; `c` symmetric.
+    /// A 6-D spring of compliance `c` (symmetric) in axes rotated by `r` from the base axes,
+    /// at the point `arm` (m) before the end point ([`transported`]).
     pub(super) fn compliance(&mut self, r: &Matrix3<f64>, arm: &Vector3<f64>, c: &Matrix6<f64>) {
-        let block = |i: usize, j: usize| -> Matrix3<f64> {
-            r * c.fixed_view::<3, 3>(i, j).into_owned() * r.transpose()
-        };
-        let (aa, al, ll) = (
-            block(ANGULAR, ANGULAR),
-            block(ANGULAR, LINEAR),
-            block(LINEAR, LINEAR),
-        );
-        // with T = [[I, 0], [-A, I]], A = [arm]x (A^T = -A): J c J^T = T (R c R^T) T^T, of
-        // blocks aa, al - (A aa)^T and ll - A al - (A al)^T - A aa A (aa and ll symmetric)
-        let a = arm.cross_matrix();
-        let (a_aa, a_al) = (a * aa, a * al);
-        let upper = al - a_aa.transpose();
-        let lower = ll - a_al - a_al.transpose() - a_aa * a;
-        let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, ANGULAR);
-        view += aa;
-        let mut view = self.s.fixed_view_mut::<3, 3>(ANGULAR, LINEAR);
-        view += upper;
-        let mut view = self.s.fixed_view_mut::<3, 3>(LINEAR, ANGULAR);
-        view += upper.transpose();
-        let mut view = self.s.fixed_view_mut::<3, 3>(LINEAR, LINEAR);
-        view += lower;
+        self.s += transported(r, arm, c);
     }
 
     /// A part of a path (base frame) at the end point `end`.
