@@ -1,7 +1,9 @@
 //! The stiffness of the described 3-PRR and Orthoglide (`examples/mechanisms/*_stiffness.toml`)
 //! equals the hand-written models `Prr3Stiffness` and `OrthoglideStiffness` (issue 15, item 4),
 //! both as `cartesian_stiffness` (block inverse of 2.33) and as the generic VJM model
-//! (null-space form), and descriptions without sections are refused naming the body.
+//! (null-space form), and descriptions without sections are refused naming the body; on every
+//! shipped `*_stiffness.toml`, `cartesian_stiffness` (the structure compiled once) equals the
+//! generic VJM model and the MSA of the same description.
 
 use std::path::PathBuf;
 
@@ -237,4 +239,58 @@ fn a_leg_ending_in_a_spherical_joint_transmits_one_force() {
     let k_msa = frame.condensed_stiffness(platform).unwrap();
     assert!(relative(&k, &k_msa) < 1e-9, "{}", relative(&k, &k_msa));
     assert!(k.cholesky().is_some());
+}
+
+/// Every `*_stiffness.toml` shipped in `examples/mechanisms/` (all of them 3-dof).
+fn shipped_stiffness_descriptions() -> Vec<(String, String)> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../examples/mechanisms");
+    let mut shipped: Vec<(String, String)> = std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|entry| {
+            let path = entry.unwrap().path();
+            let name = path.file_stem()?.to_str()?.to_owned();
+            name.ends_with("_stiffness")
+                .then(|| (name, std::fs::read_to_string(&path).unwrap()))
+        })
+        .collect();
+    shipped.sort();
+    shipped
+}
+
+#[test]
+fn the_compiled_stiffness_is_the_vjm_model_and_the_msa_of_every_shipped_description() {
+    // the structure compiled in `new` and evaluated in `cartesian_stiffness` against the
+    // generic VJM model (null-space form of 2.33) and the condensed MSA of the same
+    // description at the same configurations: neither shares the block inverse
+    let shipped = shipped_stiffness_descriptions();
+    assert!(shipped.len() >= 3, "{shipped:?}");
+    for (name, text) in &shipped {
+        let stiffness = chain(text);
+        let configurations =
+            pkm_stiffness::validation::sample_configurations(stiffness.robot(), 6, 0.15, 11);
+        assert!(
+            configurations.len() >= 4,
+            "{name}: {}",
+            configurations.len()
+        );
+        for (index, (x, q)) in configurations.iter().enumerate() {
+            let (frame, platform) = stiffness.msa_structure(x, q).unwrap();
+            let msa = frame.condensed_stiffness(platform).unwrap();
+            // `mode` in the message is the configuration's index here
+            #[allow(
+                clippy::cast_possible_truncation,
+                reason = "a handful of configurations"
+            )]
+            assert_chain_is(&stiffness, x, q, &msa, index as u32)
+                .unwrap_or_else(|e| panic!("{name} at {x}, against the MSA: {e}"));
+        }
+    }
+}
+
+#[test]
+fn the_chain_stiffness_is_send_and_sync() {
+    // it holds the compiled legs beside the mechanism: a design sweep shares one model
+    fn check<T: Send + Sync>() {}
+    check::<ChainStiffness<3>>();
+    check::<ChainStiffness<6>>();
 }
