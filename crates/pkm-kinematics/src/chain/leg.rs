@@ -199,7 +199,7 @@ pub(crate) struct Actuation {
 
 /// A leg at one configuration ([`Leg::at`]): its coordinates, their twists at the end point
 /// (columns, unused ones zero), its joint frames and end frame, and the normal equations of
-/// its velocity closure, factored once (Cholesky) for every least-squares solve at that
+/// its velocity closure, factored once (`L D L^T`) for every least-squares solve at that
 /// configuration.
 pub(crate) struct LegAt<'a> {
     pub(crate) q: &'a LegCoordinates,
@@ -208,9 +208,9 @@ pub(crate) struct LegAt<'a> {
     pub(crate) end: &'a Isometry3<f64>,
     /// The twists in rows `(omega; v / l)` (the `omega` rows zero for a final S).
     scaled: SMatrix<f64, 6, MAX>,
-    /// The Cholesky factor of `scaled^T scaled = L L^T` over the leg's coordinates (row `k`
-    /// holds column `k` of `L`, its diagonal `1 / L_kk`), or `None` where the normal
-    /// equations are singular.
+    /// The factor of `scaled^T scaled = L D L^T` over the leg's coordinates (row `k` holds
+    /// column `k` of the unit triangular `L`, its diagonal `1 / D_kk`), or `None` where the
+    /// normal equations are singular.
     factor: Option<[[f64; MAX]; MAX]>,
     l: f64,
 }
@@ -218,23 +218,27 @@ pub(crate) struct LegAt<'a> {
 /// Relative pivot under which the normal equations of a leg's velocity closure are singular.
 const SINGULAR_PIVOT: f64 = 1e-14;
 
-/// The Cholesky factor `L` (as `L^T`, by rows, with `1 / L_jj` on the diagonal) of the
-/// leading `n x n` block of the symmetric `h`, or `None`
-/// when a pivot is below [`SINGULAR_PIVOT`] times the largest diagonal entry (or not finite).
+/// The factor `L D L^T` (`L` unit lower triangular, as `L^T` by rows, with `1 / D_jj` on the
+/// diagonal) of the leading `n x n` block of the symmetric `h`, or `None` when a pivot is
+/// below [`SINGULAR_PIVOT`] times the largest diagonal entry (or not finite): a Cholesky
+/// factorization without its square roots.
 fn cholesky(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
     let scale = (0..n).map(|k| h[(k, k)]).fold(0.0_f64, f64::max);
-    // u[k][i] = L_ik: row k of L^T, so that both solves run along contiguous rows
+    // u[k][i] = L_ik: row k of L^T, so that both solves run along contiguous rows;
+    // e[k][i] = L_ik D_kk, kept for the updates
     let mut u = [[0.0; MAX]; MAX];
+    let mut e = [[0.0; MAX]; MAX];
     for j in 0..n {
-        let d = h[(j, j)] - u[..j].iter().map(|row| row[j] * row[j]).sum::<f64>();
+        let d = h[(j, j)] - (0..j).map(|k| e[k][j] * u[k][j]).sum::<f64>();
         if d.is_nan() || d <= SINGULAR_PIVOT * scale {
             return None;
         }
-        let inv = 1.0 / d.sqrt();
-        // the diagonal holds 1 / L_jj: the solves multiply instead of dividing
+        let inv = 1.0 / d;
+        // the diagonal holds 1 / D_jj: the solves multiply instead of dividing
         u[j][j] = inv;
         for i in j + 1..n {
-            let s = h[(i, j)] - u[..j].iter().map(|row| row[i] * row[j]).sum::<f64>();
+            let s = h[(i, j)] - (0..j).map(|k| e[k][i] * u[k][j]).sum::<f64>();
+            e[j][i] = s;
             u[j][i] = s * inv;
         }
     }
@@ -253,26 +257,26 @@ impl LegAt<'_> {
             return SMatrix::zeros();
         };
         // the omega rows of `scaled` are zero for a final S: its rhs' omega rows drop out
-        let v = rhs.fixed_rows::<3>(3) / self.l;
+        let v = rhs.fixed_rows::<3>(3) * (1.0 / self.l);
         rhs.fixed_rows_mut::<3>(3).copy_from(&v);
         let n = self.q.len();
-        // L y = scaled^T rhs, then L^T z = y
         let mut sol = self.scaled.tr_mul(&rhs);
         for c in 0..M {
             let z = &mut sol.as_mut_slice()[c * MAX..(c + 1) * MAX];
+            // L y = g, then D L^T z = y
             for i in 0..n {
                 let mut s = z[i];
                 for k in 0..i {
                     s -= l[k][i] * z[k];
                 }
-                z[i] = s * l[i][i];
+                z[i] = s;
             }
             for i in (0..n).rev() {
-                let mut s = z[i];
+                let mut s = z[i] * l[i][i];
                 for k in i + 1..n {
                     s -= l[i][k] * z[k];
                 }
-                z[i] = s * l[i][i];
+                z[i] = s;
             }
         }
         if sol.iter().all(|v| v.is_finite()) {
@@ -975,7 +979,7 @@ impl Leg {
             scaled.fixed_rows_mut::<3>(0).fill(0.0);
         }
         // rows (omega; v / l) make the normal equations dimensionless
-        let v = scaled.fixed_rows::<3>(3) / l;
+        let v = scaled.fixed_rows::<3>(3) * (1.0 / l);
         scaled.fixed_rows_mut::<3>(3).copy_from(&v);
         let n = self.coordinates.len();
         let mut h = SMatrix::<f64, MAX, MAX>::zeros();
