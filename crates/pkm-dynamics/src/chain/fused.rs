@@ -28,9 +28,16 @@ impl Spatial {
     /// The spatial twist of a unit rotation about the unit `axis` through `point`.
     #[inline]
     fn rotation(axis: Vector3<f64>, point: &Vector3<f64>) -> Self {
+        Self::of_point(axis, Vector3::zeros(), point)
+    }
+
+    /// The spatial twist of a body turning at `angular` whose point `point` moves at
+    /// `linear`.
+    #[inline]
+    fn of_point(angular: Vector3<f64>, linear: Vector3<f64>, point: &Vector3<f64>) -> Self {
         Self {
-            angular: axis,
-            linear: point.cross(&axis),
+            angular,
+            linear: linear - angular.cross(point),
         }
     }
 
@@ -274,10 +281,7 @@ impl<const N: usize> ChainDynamics<N> {
             let o = pose.translation.vector;
             let ((w, v), (alpha, a)) = (motion.platform_velocity, motion.platform_acceleration);
             let carried = Carried {
-                velocity: Spatial {
-                    angular: w,
-                    linear: v - w.cross(&o),
-                },
+                velocity: Spatial::of_point(w, v, &o),
                 acceleration: Spatial {
                     angular: alpha,
                     linear: a - alpha.cross(&o) - w.cross(&v),
@@ -285,11 +289,7 @@ impl<const N: usize> ChainDynamics<N> {
             };
             let wrench = sums.body(index, &self.fused[index], pose, &carried);
             for (j, (w, v)) in motion.platform_rates.iter().enumerate() {
-                let twist = Spatial {
-                    angular: *w,
-                    linear: v - w.cross(&o),
-                };
-                operational[j] += twist.dot(&wrench);
+                operational[j] += Spatial::of_point(*w, *v, &o).dot(&wrench);
             }
         }
         sums.sample.actuator_forces = forward.tr_mul(&operational);

@@ -58,17 +58,19 @@
 //! minus gravity minus the external wrenches on it) is `f = m (a_c - g) - sum f_e`,
 //! `n_0 = I alpha + omega x I omega + c x m (a_c - g) - sum (n_e + p_e x f_e)`.
 //!
-//! **Virtual work.** A body carried by coordinates `0..=k` of leg `i` moves with `sum_(j<=k) S_j qdot_j` and
-//! `qdot_j = g_j qdot_a` (`g_j = L_j A^-1 B`, [`ChainMotion::rate_jacobians`]), so
+//! **Virtual work.** A body carried by coordinates `0..=k` of leg `i` moves with
+//! `sum_(j<=k) S_j qdot_j` and `qdot_j = g_j qdot_a` (`g_j = L_j A^-1 B`,
+//! [`ChainMotion::rate_jacobians`]), so
 //! `tau = sum_bodies J^T W = (A^-1 B)^T (sum_i L_i^T Q_i + P^T W_p)` with the generalized
 //! force of every coordinate `Q_k = S_k . sum_(bodies carried by k) W` (a backward sum along
 //! the leg; a bar adds `S_b . W_b` to its parallelogram's coordinate and `W_b` to the ones
 //! before), `W_p` the platform's wrench and `P` its spatial twists per unit operational
 //! rate. The energies, energy rate, shaking force and momentum are the sums of
-//! [`virtual_work`](crate::inverse::virtual_work); both give the same sample (tests/validation.rs,
-//! with a wrench on every body). The inertia of each body is kept in the frame it moves
-//! with (a link's in the next joint frame) as a point, an axisymmetric tensor
-//! `I_t 1 + (I_a - I_t) a a^T` (beams, rods, two points) or a general one, whichever holds it.
+//! [`virtual_work`](crate::inverse::virtual_work); both give the same sample
+//! (tests/validation.rs, with a wrench on every body). The inertia of each body is kept in
+//! the frame it moves with (a link's in the next joint frame) as a point, an axisymmetric
+//! tensor `I_t 1 + (I_a - I_t) a a^T` (beams, rods, two points) or a general one, whichever
+//! holds it.
 
 mod bodies;
 mod fused;
@@ -99,10 +101,11 @@ struct Step {
 /// [module documentation](self) for the bodies, their frames and the recursion).
 ///
 /// [`InverseDynamics::evaluate`] is the virtual work summed per leg coordinate by the
-/// spatial recursion of the module `fused` (no body Jacobian), equal to the generic
-/// [`virtual_work`](crate::inverse::virtual_work) over
+/// spatial recursion of the [module documentation](self) ("Evaluation", no body Jacobian),
+/// equal to the generic [`virtual_work`](crate::inverse::virtual_work) over
 /// [`for_each_body_motion`](BodyKinematics::for_each_body_motion) (tests/validation.rs);
-/// energies, power, shaking forces and mass matrices follow. The reference descriptions `examples/mechanisms/prr3_dynamics.toml` and
+/// energies, power, shaking forces and mass matrices follow. The reference descriptions
+/// `examples/mechanisms/prr3_dynamics.toml` and
 /// `orthoglide_dynamics.toml` equal [`Prr3Dynamics`](crate::Prr3Dynamics) and
 /// [`OrthoglideDynamics`](crate::OrthoglideDynamics) (tests/chain.rs).
 #[derive(Clone, Debug, PartialEq)]

@@ -222,7 +222,7 @@ const SINGULAR_PIVOT: f64 = 1e-14;
 /// diagonal) of the leading `n x n` block of the symmetric `h`, or `None` when a pivot is
 /// below [`SINGULAR_PIVOT`] times the largest diagonal entry (or not finite): a Cholesky
 /// factorization without its square roots.
-fn cholesky(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
+fn ldl(h: &SMatrix<f64, MAX, MAX>, n: usize) -> Option<[[f64; MAX]; MAX]> {
     let scale = (0..n).map(|k| h[(k, k)]).fold(0.0_f64, f64::max);
     // u[k][i] = L_ik: row k of L^T, so that both solves run along contiguous rows;
     // e[k][i] = L_ik D_kk, kept for the updates
@@ -995,7 +995,7 @@ impl Leg {
             pre,
             end,
             scaled,
-            factor: cholesky(&h, n),
+            factor: ldl(&h, n),
             l,
         }
     }

@@ -184,17 +184,13 @@ impl<const N: usize> ChainMechanism<N> {
     pub fn leg_frames(&self, x: &Vector<N>, q: &Vector<N>) -> Result<[LegFrames; N]> {
         ensure_finite("pose", x.as_slice())?;
         ensure_finite("joint position", q.as_slice())?;
-        Ok(self.frames_at(&self.platform(x), q))
-    }
-
-    /// [`leg_frames`](Self::leg_frames) for the platform `platform` (checked inputs).
-    fn frames_at(&self, platform: &Platform<N>, q: &Vector<N>) -> [LegFrames; N] {
         let mut legs = [LegFrames::EMPTY; N];
-        self.frames_into(platform, q, &mut legs);
-        legs
+        self.frames_into(&self.platform(x), q, &mut legs);
+        Ok(legs)
     }
 
-    /// [`frames_at`](Self::frames_at), written to `legs`.
+    /// [`leg_frames`](Self::leg_frames) for the platform `platform` (checked inputs), written
+    /// to `legs`.
     fn frames_into(&self, platform: &Platform<N>, q: &Vector<N>, legs: &mut [LegFrames; N]) {
         let l = self.model.characteristic_length();
         for (i, (leg, out)) in self.model.legs().iter().zip(legs).enumerate() {
@@ -449,18 +445,18 @@ pub struct LegFrames {
     pub closure_error: nalgebra::Vector6<f64>,
 }
 
+/// The identity frame, as a constant.
+const IDENTITY: Isometry3<f64> = Isometry3::from_parts(
+    nalgebra::Translation3::new(0.0, 0.0, 0.0),
+    nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
+);
+
 impl LegFrames {
     /// No coordinate, identity frames: a slot to write a leg's frames to.
     pub(crate) const EMPTY: Self = Self {
         coordinates: LegCoordinates::EMPTY,
-        joints: [Isometry3::from_parts(
-            nalgebra::Translation3::new(0.0, 0.0, 0.0),
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
-        ); MAX_LEG_COORDINATES],
-        end: Isometry3::from_parts(
-            nalgebra::Translation3::new(0.0, 0.0, 0.0),
-            nalgebra::UnitQuaternion::new_unchecked(nalgebra::Quaternion::new(1.0, 0.0, 0.0, 0.0)),
-        ),
+        joints: [IDENTITY; MAX_LEG_COORDINATES],
+        end: IDENTITY,
         closure_error: nalgebra::Vector6::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
     };
 }
